@@ -1,0 +1,5 @@
+foreach(bench caseBenchmark)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
+    add_subdirectory(${bench})
+  endif()
+endforeach()

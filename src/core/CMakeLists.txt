@@ -1,0 +1,3 @@
+mlpgr_library(core
+  SOURCES AtomicFile.cpp Log.cpp Timer.cpp
+  DEPENDS Eigen3::Eigen)

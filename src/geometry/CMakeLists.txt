@@ -1,0 +1,3 @@
+mlpgr_library(geometry
+  SOURCES Polyline.cpp Polygon.cpp SurfaceProfile.cpp Lattice.cpp PointGrid.cpp
+  DEPENDS mlpgr::core)

@@ -1,0 +1,112 @@
+// Preconditioned Krylov backends: BiCGSTAB and restarted GMRES (Eigen), both with an incomplete LU
+// with threshold (ILUT) preconditioner. Convergence is judged on the true residual |A x - b| / |b|.
+#include <Eigen/IterativeLinearSolvers>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <unsupported/Eigen/IterativeSolvers>
+#include <utility>
+
+#include "core/Error.hpp"
+#include "linalg/SolverBackends.hpp"
+
+namespace mlpgr::linalg::detail {
+
+namespace {
+
+using Ilut = Eigen::IncompleteLUT<double, int>;
+using EigenBiCgStab = Eigen::BiCGSTAB<SparseMatrix, Ilut>;
+using EigenGmres = Eigen::GMRES<SparseMatrix, Ilut>;
+
+/// Tolerance to hand to one Eigen pass so that the true relative residual reaches `target` from
+/// the current one. BiCGSTAB stops on |r| <= tol |b|, GMRES on a reduction of its initial
+/// (preconditioned) residual by tol, hence the ratio.
+double passTolerance(const EigenBiCgStab&, double target, double /*current*/) { return target; }
+double passTolerance(const EigenGmres&, double target, double current) { return target / current; }
+
+/// Krylov solver with an ILUT preconditioner built in compute() and reused by every solve().
+template <class EigenKrylov>
+class KrylovSolver final : public LinearSolver {
+ public:
+  KrylovSolver(const LinearSolverConfig& config, std::string solverName)
+      : config_(config), name_(std::move(solverName)) {
+    solver_.preconditioner().setDroptol(config.ilutDropTolerance);
+    solver_.preconditioner().setFillfactor(config.ilutFillFactor);
+  }
+
+  EigenKrylov& eigenSolver() { return solver_; }
+
+  void compute(const SparseMatrix& A) override {
+    matrix_ = nullptr;
+    requireSquare(A, name_);
+    const SparseMatrix& M = compressedView(A, storage_);
+    // Eigen's IncompleteLUT::analyzePattern() leaves info() uninitialised, so a new pattern goes
+    // through compute() (ordering + factorisation) and only a known one through factorize().
+    if (pattern_.matches(M)) {
+      solver_.factorize(M);
+    } else {
+      pattern_.clear();
+      solver_.compute(M);
+      ++analysisCount_;
+      pattern_.assign(M);
+    }
+    ++factorisationCount_;
+    if (solver_.info() != Eigen::Success) {
+      throw NumericalError(singularMessage(name_, "incomplete LU failed (zero row or pivot)"));
+    }
+    matrix_ = &M;
+  }
+
+  SolveStats solve(const Vector& b, Vector& x) override {
+    requireComputed(matrix_, b, name_);
+    if (x.size() != b.size()) x = Vector::Zero(b.size());
+    SolveStats stats;
+    stats.relativeResidual = relativeResidual(*matrix_, x, b);
+    while (stats.relativeResidual > config_.tolerance && stats.iterations < config_.maxIterations) {
+      solver_.setMaxIterations(config_.maxIterations - stats.iterations);
+      solver_.setTolerance(passTolerance(solver_, config_.tolerance, stats.relativeResidual));
+      x = solver_.solveWithGuess(b, x);
+      const int passIterations = static_cast<int>(solver_.iterations());
+      stats.iterations += passIterations;
+      stats.relativeResidual = relativeResidual(*matrix_, x, b);
+      if (!std::isfinite(stats.relativeResidual)) throw notConverged(stats, "the iterate is not finite");
+      if (passIterations == 0) break;  // Eigen sees no work left: stagnation, do not loop forever
+    }
+    if (stats.relativeResidual > config_.tolerance) throw notConverged(stats, "not converged");
+    stats.converged = true;
+    return stats;
+  }
+
+  std::string name() const override { return name_; }
+
+ private:
+  NumericalError notConverged(const SolveStats& stats, const std::string& what) const {
+    std::ostringstream message;
+    message << name_ << ": " << what << " after " << stats.iterations << " iterations (maxIterations "
+            << config_.maxIterations << "), relative residual " << stats.relativeResidual << " > tolerance "
+            << config_.tolerance;
+    return NumericalError(message.str());
+  }
+
+  LinearSolverConfig config_;
+  std::string name_;
+  EigenKrylov solver_;
+  SparsityPattern pattern_;
+  SparseMatrix storage_;
+  const SparseMatrix* matrix_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> makeBiCgStabSolver(const LinearSolverConfig& config) {
+  return std::make_unique<KrylovSolver<EigenBiCgStab>>(config, "BiCGSTAB/ILUT");
+}
+
+std::unique_ptr<LinearSolver> makeGmresSolver(const LinearSolverConfig& config) {
+  const std::string name = "GMRES(" + std::to_string(config.gmresRestart) + ")/ILUT";
+  auto solver = std::make_unique<KrylovSolver<EigenGmres>>(config, name);
+  solver->eigenSolver().set_restart(config.gmresRestart);
+  return solver;
+}
+
+}  // namespace mlpgr::linalg::detail

@@ -1,0 +1,386 @@
+#include "mlpgr/FluidSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "mlpgr/SfdiGradient.hpp"
+#include "mlpgr/VelocityInterpolation.hpp"
+#include "particles/ParticleFile.hpp"
+
+namespace mlpgr::method {
+
+using particles::Kind;
+
+namespace {
+
+std::string formatVec(const Vec2& v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << v.x() << " " << v.y() << ")";
+  return s.str();
+}
+
+std::string particleLabel(const particles::ParticleSet& set, std::size_t i) {
+  return "particle " + std::to_string(set.id[i]) + " (" + particles::kindName(set.kind[i]) + ") at " +
+         formatVec(set.position[i]);
+}
+
+}  // namespace
+
+std::unique_ptr<solvers::SolverModule> makeFluidSolver() { return std::make_unique<FluidSolver>(); }
+
+FluidSolver::FluidSolver(particles::ParticleSet set, double spacing, const FluidConfig& config)
+    : config_(config), set_(std::move(set)), dx_(spacing) {
+  initialise();
+}
+
+void FluidSolver::read(const solvers::CaseContext& context, io::Diagnostics& diagnostics) {
+  config_ = readFluidConfig(context.caseDir, diagnostics, settings_, dictionaries_);
+  const auto file = context.caseDir / context.startTimeName / "particles.vtp";
+  if (!std::filesystem::exists(file)) {
+    diagnostics.error({file.string(), 0}, file.string() +
+                                              ": particle file not found; run seedParticles first to create 0/particles.vtp");
+    return;
+  }
+  particles::ParticleFileHeader header;
+  try {
+    set_ = particles::readParticleFile(file, header);
+  } catch (const IoError& e) {
+    diagnostics.error({file.string(), 0}, e.what());
+    return;
+  }
+  dx_ = header.spacing;
+  if (!(dx_ > 0.0)) {
+    diagnostics.error({file.string(), 0}, file.string() + ": particle spacing must be positive");
+    return;
+  }
+  if (set_.fluidCount() == 0) {
+    diagnostics.error({file.string(), 0}, file.string() + ": the case has no fluid particles");
+    return;
+  }
+  if (diagnostics.hasErrors()) return;
+  initialise();
+}
+
+void FluidSolver::readState(const io::Dictionary& state) {
+  if (const io::Entry* e = state.findEntry("fluidSteps")) {
+    e->used = true;
+    step_ = static_cast<long long>(e->tokens.at(0).asNumber());
+  }
+}
+
+void FluidSolver::initialise() {
+  const auto& s = config_.schemes;
+  detector_ = std::make_unique<particles::FreeSurfaceDetector>(s.freeSurface);
+  PressureEquationSettings pe;
+  pe.basis = s.basis;
+  pe.circlePoints = s.circlePoints;
+  pe.rankineRadius = s.rankineRadius;
+  pe.mlsSupport = s.mlsSupport;
+  pe.rho = config_.physical.rho;
+  equation_ = std::make_unique<PressureEquation>(pe);
+  linearSolver_ = linalg::makeLinearSolver(config_.solution.solver);
+  tNeighbours_ = timing_.phase("neighbours");
+  tSurface_ = timing_.phase("surface");
+  tAssembly_ = timing_.phase("assembly");
+  tFactorisation_ = timing_.phase("factorisation");
+  tSolve_ = timing_.phase("solve");
+  tGradient_ = timing_.phase("gradient");
+  tUpdate_ = timing_.phase("update");
+  // The domain: the box of the boundary particles (or of everything if there are none).
+  bool any = false;
+  for (std::size_t i = 0; i < set_.size(); ++i) {
+    if (!particles::isBoundary(set_.kind[i]) && any) continue;
+    if (!any) {
+      domainMin_ = domainMax_ = set_.position[i];
+      any = true;
+    }
+    domainMin_ = domainMin_.cwiseMin(set_.position[i]);
+    domainMax_ = domainMax_.cwiseMax(set_.position[i]);
+  }
+  const Vec2 margin = Vec2::Constant(config_.schemes.domainMargin * dx_);
+  domainMin_ -= margin;
+  domainMax_ += margin;
+  if (config_.schemes.surface == SurfaceIdentification::Fixed && set_.count(Kind::FreeSurface) == 0) {
+    findNeighbours(set_.position);
+    particles::markActive(set_, set_.position, neighbours_, dx_, config_.schemes.wetRadius, active_);
+    detector_->identify(set_, set_.position, neighbours_, dx_, active_.data());
+  }
+}
+
+double FluidSolver::neighbourRadius() const {
+  const auto& s = config_.schemes;
+  const double r = std::max({s.mlsSupport + s.rankineRadius, s.gradientSupport, s.interpolationSupport,
+                             s.freeSurface.radius, s.freeSurface.scanRadius});
+  return 1.05 * r * dx_;  // margin: data sites move by O(g dt^2) from r*
+}
+
+void FluidSolver::findNeighbours(const std::vector<Vec2>& positions) {
+  ScopedTimer timer(timing_, tNeighbours_);
+  cells_.build(positions, neighbourRadius());
+  neighbours_.build(cells_, neighbourRadius());
+}
+
+double FluidSolver::maxDeltaT(double maxCo) const {
+  double umax = 0.0;
+  for (std::size_t i = 0; i < set_.size(); ++i)
+    if (particles::isFluid(set_.kind[i])) umax = std::max(umax, set_.velocity[i].norm());
+  return umax > 0.0 ? maxCo * dx_ / umax : std::numeric_limits<double>::max();
+}
+
+double FluidSolver::courantNumber(double dt) const {
+  double umax = 0.0;
+  for (std::size_t i = 0; i < set_.size(); ++i)
+    if (particles::isFluid(set_.kind[i])) umax = std::max(umax, set_.velocity[i].norm());
+  return umax * dt / dx_;
+}
+
+void FluidSolver::predict(double dt) {
+  const std::size_t n = set_.size();
+  const auto& phys = config_.physical;
+  startPosition_ = set_.position;
+  uStar_.resize(n);
+  predicted_.resize(n);
+  boundaryVelocity_.assign(n, Vec2::Zero());
+  if (phys.nu > 0.0) {  // viscous term from u^n on the r^n configuration; skipped entirely when nu = 0
+    findNeighbours(set_.position);
+    equation_->laplacian(set_, set_.position, set_.velocity, neighbours_, dx_, laplacianU_);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kind k = set_.kind[i];
+    if (particles::isFluid(k)) {
+      uStar_[i] = set_.velocity[i] + phys.g * dt;
+      if (phys.nu > 0.0) uStar_[i] += phys.nu * dt * laplacianU_[i];
+      predicted_[i] = set_.position[i] + uStar_[i] * dt;
+    } else {
+      uStar_[i] = set_.velocity[i] + phys.g * dt;
+      predicted_[i] = set_.position[i];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (set_.kind[i] == Kind::Dummy && set_.parent[i] >= 0) uStar_[i] = uStar_[static_cast<std::size_t>(set_.parent[i])];
+}
+
+void FluidSolver::solvePressure(double dt) {
+  {
+    ScopedTimer timer(timing_, tAssembly_);
+    equation_->assemble(set_, predicted_, uStar_, boundaryVelocity_, neighbours_, active_, dx_, dt);
+  }
+  {
+    ScopedTimer timer(timing_, tFactorisation_);
+    linearSolver_->compute(equation_->matrix());
+  }
+  ScopedTimer timer(timing_, tSolve_);
+  pressure_.setZero(static_cast<Eigen::Index>(set_.size()));
+  for (std::size_t i = 0; i < set_.size(); ++i) pressure_[static_cast<Eigen::Index>(i)] = set_.pressure[i];
+  stats_.solve = linearSolver_->solve(equation_->rhs(), pressure_);
+  if (!(stats_.solve.relativeResidual <= config_.solution.maxRelativeResidual))
+    throw NumericalError("pressure solve did not converge at step " + std::to_string(step_ + 1) +
+                         ": relative residual " + std::to_string(stats_.solve.relativeResidual) + " > " +
+                         std::to_string(config_.solution.maxRelativeResidual));
+  for (std::size_t i = 0; i < set_.size(); ++i) set_.pressure[i] = pressure_[static_cast<Eigen::Index>(i)];
+}
+
+void FluidSolver::correct(double dt) {
+  ScopedTimer timer(timing_, tGradient_);
+  const std::size_t n = set_.size();
+  const double rho = config_.physical.rho;
+  const UpdateScheme scheme = config_.schemes.update;
+  const SfdiGradient sfdi(config_.schemes.gradientSupport * dx_);
+  dataSite_.resize(n);
+  uNew_.resize(n);
+  movePosition_.resize(n);
+  const std::uint8_t* active = active_.data();
+  const auto activeOnly = [active](std::size_t j) { return active[j] != 0; };
+  std::size_t degenerate = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : degenerate)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kind k = set_.kind[i];
+    if (k == Kind::Dummy) continue;
+    Vec2 grad, gradMpg;
+    if (!sfdi.gradient(predicted_[i], set_.pressure[i], neighbours_.begin(i), neighbours_.end(i), predicted_,
+                       set_.pressure, activeOnly, grad, &gradMpg))
+      ++degenerate;
+    if (particles::isBoundary(k)) {
+      // Data for the IMLPG_R interpolation only; the stored velocity is reset by slipVelocities().
+      Vec2 u = uStar_[i] - dt / rho * grad;
+      const Vec2& nb = set_.normal[i];
+      uNew_[i] = u + (boundaryVelocity_[i].dot(nb) - u.dot(nb)) * nb;
+      dataSite_[i] = predicted_[i];
+      movePosition_[i] = predicted_[i];
+      continue;
+    }
+    const Vec2 u = uStar_[i] - dt / rho * (scheme == UpdateScheme::MPG ? gradMpg : grad);
+    uNew_[i] = u;
+    dataSite_[i] = startPosition_[i] + u * dt;
+    movePosition_[i] = (scheme == UpdateScheme::IMLPG_R && k == Kind::Inner)
+                           ? Vec2(startPosition_[i] + (uStar_[i] - dt / rho * gradMpg) * dt)
+                           : dataSite_[i];
+  }
+  stats_.degenerateGradients = degenerate;
+}
+
+void FluidSolver::interpolateVelocities() {
+  ScopedTimer timer(timing_, tUpdate_);
+  const std::size_t n = set_.size();
+  const bool imlpgr = config_.schemes.update == UpdateScheme::IMLPG_R;
+  if (imlpgr) {
+    const VelocityInterpolation interpolation(config_.schemes.interpolationSupport * dx_,
+                                              config_.schemes.interpolationAlpha);
+    const std::uint8_t* active = active_.data();
+    const auto activeNotDummy = [this, active](std::size_t j) { return set_.kind[j] != Kind::Dummy && active[j] != 0; };
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (set_.kind[i] != Kind::Inner) continue;
+      set_.velocity[i] = interpolation.interpolate(movePosition_[i], i, neighbours_.begin(i), neighbours_.end(i),
+                                                   dataSite_, uNew_, activeNotDummy);
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kind k = set_.kind[i];
+    if (!particles::isFluid(k)) continue;
+    if (!(imlpgr && k == Kind::Inner)) set_.velocity[i] = uNew_[i];
+    set_.position[i] = movePosition_[i];
+  }
+  slipVelocities();
+}
+
+void FluidSolver::slipVelocities() {
+  // Free slip (Eq. 5): a boundary particle carries the wall's normal velocity and the tangential
+  // velocity of the fluid next to it (Shepard average with the SFDI weight over fluid neighbours).
+  const std::size_t n = set_.size();
+  const double support = config_.schemes.gradientSupport * dx_;
+  const SfdiGradient weights(support);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!particles::isBoundary(set_.kind[i])) continue;
+    double sumW = 0.0;
+    Vec2 sumU = Vec2::Zero();
+    for (const std::int32_t* jp = neighbours_.begin(i); jp != neighbours_.end(i); ++jp) {
+      const auto j = static_cast<std::size_t>(*jp);
+      if (!particles::isFluid(set_.kind[j])) continue;
+      const double w = weights.weight((set_.position[j] - set_.position[i]).norm());
+      sumW += w;
+      sumU += w * set_.velocity[j];
+    }
+    const Vec2& nb = set_.normal[i];
+    const Vec2 fluid = sumW > 0.0 ? Vec2(sumU / sumW) : boundaryVelocity_[i];
+    set_.velocity[i] = fluid + (boundaryVelocity_[i].dot(nb) - fluid.dot(nb)) * nb;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (set_.kind[i] == Kind::Dummy && set_.parent[i] >= 0)
+      set_.velocity[i] = set_.velocity[static_cast<std::size_t>(set_.parent[i])];
+}
+
+void FluidSolver::keepOffWalls() {
+  const double clearance = config_.schemes.wallClearance * dx_;
+  stats_.wallCorrections = 0;
+  if (clearance <= 0.0) return;
+  const std::size_t n = set_.size();
+  std::size_t corrections = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : corrections)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!particles::isFluid(set_.kind[i])) continue;
+    double worst = -clearance;
+    std::size_t wall = n;
+    for (const std::int32_t* jp = neighbours_.begin(i); jp != neighbours_.end(i); ++jp) {
+      const auto b = static_cast<std::size_t>(*jp);
+      if (!particles::isBoundary(set_.kind[b])) continue;
+      const Vec2 d = set_.position[i] - set_.position[b];
+      const double normalDistance = d.dot(set_.normal[b]);  // > -clearance: too close or behind
+      const double tangential = (d - normalDistance * set_.normal[b]).norm();
+      if (tangential < 0.5 * dx_ && normalDistance > worst) {
+        worst = normalDistance;
+        wall = b;
+      }
+    }
+    if (wall == n) continue;
+    const Vec2& nb = set_.normal[wall];
+    set_.position[i] -= (worst + clearance) * nb;
+    const double into = (set_.velocity[i] - set_.velocity[wall]).dot(nb);
+    if (into > 0.0) set_.velocity[i] -= into * nb;
+    ++corrections;
+  }
+  stats_.wallCorrections = corrections;
+}
+
+void FluidSolver::checkState(double time) const {
+  for (std::size_t i = 0; i < set_.size(); ++i) {
+    const Vec2& r = set_.position[i];
+    const Vec2& u = set_.velocity[i];
+    if (!std::isfinite(r.x()) || !std::isfinite(r.y()) || !std::isfinite(u.x()) || !std::isfinite(u.y()) ||
+        !std::isfinite(set_.pressure[i]))
+      throw NumericalError("non-finite value at step " + std::to_string(step_) + " (t = " + std::to_string(time) +
+                           " s): " + particleLabel(set_, i) + ", U = " + formatVec(u) +
+                           ", p = " + std::to_string(set_.pressure[i]));
+    if (r.x() < domainMin_.x() || r.y() < domainMin_.y() || r.x() > domainMax_.x() || r.y() > domainMax_.y())
+      throw NumericalError("particle left the domain " + formatVec(domainMin_) + "-" + formatVec(domainMax_) +
+                           " at step " + std::to_string(step_) + " (t = " + std::to_string(time) +
+                           " s): " + particleLabel(set_, i) + ", U = " + formatVec(u));
+  }
+}
+
+void FluidSolver::solveStep(double time, double dt) {
+  if (!(dt > 0.0)) throw NumericalError("time step must be positive, got " + std::to_string(dt));
+  const double ratio = dx_ / dt;
+  if (!warnedSpacingRatio_ && (ratio < 4.0 || ratio > 7.0)) {
+    Log::warning("dx/dt = " + std::to_string(ratio) + " m/s is outside 4-7 m/s, the range the paper found to "
+                 "converge for its waves (METHOD.md Sec. 10)");
+    warnedSpacingRatio_ = true;
+  }
+  predict(dt);
+  findNeighbours(predicted_);
+  {
+    ScopedTimer timer(timing_, tSurface_);
+    particles::markActive(set_, predicted_, neighbours_, dx_, config_.schemes.wetRadius, active_);
+    if (config_.schemes.surface == SurfaceIdentification::EveryStep)
+      stats_.surfaceParticles = detector_->identify(set_, predicted_, neighbours_, dx_, active_.data());
+    else
+      stats_.surfaceParticles = set_.count(Kind::FreeSurface);
+  }
+  solvePressure(dt);
+  correct(dt);
+  interpolateVelocities();
+  keepOffWalls();
+  ++step_;
+  stats_.assembly = equation_->stats();
+  stats_.maxSpeed = 0.0;
+  for (std::size_t i = 0; i < set_.size(); ++i)
+    if (particles::isFluid(set_.kind[i])) stats_.maxSpeed = std::max(stats_.maxSpeed, set_.velocity[i].norm());
+  checkState(time + dt);
+}
+
+std::vector<std::string> FluidSolver::write(const std::filesystem::path& dir, double time,
+                                            io::vtk::Format format) const {
+  particles::writeParticleFile(dir / "particles.vtp", set_, {time, dx_}, format);
+  return {"particles.vtp"};
+}
+
+void FluidSolver::writeState(io::Dictionary& state) const {
+  state.setValue("fluidSteps", std::to_string(step_));
+}
+
+std::vector<const io::Dictionary*> FluidSolver::dictionaries() const {
+  std::vector<const io::Dictionary*> out;
+  for (const auto& d : dictionaries_) out.push_back(d.get());
+  return out;
+}
+
+std::vector<std::string> FluidSolver::stepReport() const {
+  const auto& a = stats_.assembly;
+  std::ostringstream l1, l2;
+  l1 << "MLPG_R (" << updateSchemeName(config_.schemes.update) << "): inner " << a.innerRows << ", surface "
+     << stats_.surfaceParticles << ", wall rows " << a.neumannRows << ", dry/Dirichlet " << a.dirichletRows
+     << ", fallbacks: lower-order " << a.lowerOrderFallbacks << " Shepard " << a.shepardFallbacks
+     << ", wall corrections " << stats_.wallCorrections << ", max |U| " << stats_.maxSpeed << " m/s";
+  l2 << linearSolver_->name() << ": solving for p, relative residual = " << stats_.solve.relativeResidual
+     << ", iterations " << stats_.solve.iterations;
+  return {l1.str(), l2.str()};
+}
+
+}  // namespace mlpgr::method

@@ -1,0 +1,97 @@
+#pragma once
+// The IMLPG_R free-surface flow solver module (paper Sec. 2, METHOD.md Secs. 2-7). One step:
+// predictor (Eqs. 7-8), neighbour search and free-surface identification at r*, MLPG_R pressure
+// equation (Eqs. 13-14) solved by a sparse solver, SFDI pressure gradient (Eqs. 15-16) and the
+// PG, MPG or IMLPG_R update (Eqs. 11-12, 17-23). Positions [m], velocity [m/s], pressure [Pa].
+#include <memory>
+
+#include "core/Timer.hpp"
+#include "linalg/LinearSolver.hpp"
+#include "mlpgr/FluidConfig.hpp"
+#include "mlpgr/PressureEquation.hpp"
+#include "particles/CellList.hpp"
+#include "particles/FreeSurface.hpp"
+#include "particles/ParticleSet.hpp"
+#include "solvers/SolverModule.hpp"
+
+namespace mlpgr::method {
+
+/// Per-step counts reported in the log.
+struct FluidStepStats {
+  std::size_t surfaceParticles = 0;
+  std::size_t wallCorrections = 0;
+  std::size_t degenerateGradients = 0;
+  double maxSpeed = 0.0;
+  linalg::SolveStats solve;
+  AssemblyStats assembly;
+};
+
+class FluidSolver : public solvers::SolverModule {
+ public:
+  FluidSolver() = default;
+  /// For tests and benchmarks: a solver on a given particle set and configuration.
+  FluidSolver(particles::ParticleSet set, double spacing, const FluidConfig& config);
+
+  std::string name() const override { return "mlpgrFluid"; }
+  void read(const solvers::CaseContext& context, io::Diagnostics& diagnostics) override;
+  void readState(const io::Dictionary& state) override;
+  double maxDeltaT(double maxCo) const override;
+  double courantNumber(double dt) const override;
+  void solveStep(double time, double dt) override;
+  std::vector<std::string> write(const std::filesystem::path& dir, double time, io::vtk::Format format) const override;
+  void writeState(io::Dictionary& state) const override;
+  std::vector<std::string> stepReport() const override;
+  std::size_t particleCount() const override { return set_.size(); }
+  std::vector<const io::Dictionary*> dictionaries() const override;
+
+  const particles::ParticleSet& particles() const { return set_; }
+  particles::ParticleSet& particles() { return set_; }
+  double spacing() const { return dx_; }
+  const FluidConfig& config() const { return config_; }
+  const FluidStepStats& lastStep() const { return stats_; }
+  const TimingBreakdown& timing() const { return timing_; }
+  TimingBreakdown& timing() { return timing_; }
+  const std::vector<io::EffectiveSetting>& settings() const { return settings_; }
+  long long stepCount() const { return step_; }
+
+ private:
+  void initialise();
+  void predict(double dt);
+  void findNeighbours(const std::vector<Vec2>& positions);
+  void solvePressure(double dt);
+  void correct(double dt);
+  void interpolateVelocities();
+  void slipVelocities();
+  void keepOffWalls();
+  void checkState(double time) const;
+  double neighbourRadius() const;
+
+  FluidConfig config_;
+  std::vector<io::EffectiveSetting> settings_;
+  std::vector<std::shared_ptr<io::Dictionary>> dictionaries_;
+  particles::ParticleSet set_;
+  double dx_ = 0.0;
+  long long step_ = 0;
+  bool warnedSpacingRatio_ = false;
+  Vec2 domainMin_ = Vec2::Zero(), domainMax_ = Vec2::Zero();
+
+  particles::CellList cells_;
+  particles::NeighbourList neighbours_;
+  std::unique_ptr<particles::FreeSurfaceDetector> detector_;
+  std::unique_ptr<PressureEquation> equation_;
+  std::unique_ptr<linalg::LinearSolver> linearSolver_;
+
+  // Work arrays reused every step.
+  std::vector<Vec2> startPosition_, predicted_, uStar_, boundaryVelocity_, laplacianU_, dataSite_, uNew_, movePosition_;
+  std::vector<std::uint8_t> active_;
+  linalg::Vector pressure_;
+
+  FluidStepStats stats_;
+  TimingBreakdown timing_;
+  int tNeighbours_ = 0, tSurface_ = 0, tAssembly_ = 0, tFactorisation_ = 0, tSolve_ = 0, tGradient_ = 0, tUpdate_ = 0;
+};
+
+/// Factory used by mlpgrFsiFoam.
+std::unique_ptr<solvers::SolverModule> makeFluidSolver();
+
+}  // namespace mlpgr::method

@@ -1,0 +1,31 @@
+#pragma once
+// Weight functions of the MLPG_R method, of s = distance / support radius (dimensionless, 0 at
+// s >= 1): the quartic spline of the MLS interpolation (METHOD.md Sec. 4), the cubic spline of the
+// SFDI gradient (paper Eqs. 15-16, Ma 2005) and the truncated Gaussian of the IMLPG_R velocity
+// interpolation (paper Eq. 21).
+#include <cmath>
+
+namespace mlpgr::method {
+
+/// w(s) = 1 - 6 s^2 + 8 s^3 - 3 s^4 for s <= 1.
+inline double quarticSpline(double s) {
+  if (s >= 1.0) return 0.0;
+  const double s2 = s * s;
+  return 1.0 - 6.0 * s2 + 8.0 * s2 * s - 3.0 * s2 * s2;
+}
+
+/// w(s) = 2/3 - 4 s^2 + 4 s^3 (s <= 1/2), 4/3 - 4 s + 4 s^2 - 4/3 s^3 (1/2 < s <= 1).
+inline double cubicSpline(double s) {
+  if (s >= 1.0) return 0.0;
+  if (s <= 0.5) return 2.0 / 3.0 - 4.0 * s * s + 4.0 * s * s * s;
+  return 4.0 / 3.0 - 4.0 * s + 4.0 * s * s - 4.0 / 3.0 * s * s * s;
+}
+
+/// Paper Eq. 21: (exp(-(alpha s)^2) - exp(-alpha^2)) / (1 - exp(-alpha^2)) for s <= 1.
+inline double truncatedGaussian(double s, double alpha) {
+  if (s >= 1.0) return 0.0;
+  const double tail = std::exp(-alpha * alpha);
+  return (std::exp(-(alpha * s) * (alpha * s)) - tail) / (1.0 - tail);
+}
+
+}  // namespace mlpgr::method

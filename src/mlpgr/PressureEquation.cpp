@@ -1,0 +1,222 @@
+#include "mlpgr/PressureEquation.hpp"
+
+#include <cmath>
+
+#include "core/Error.hpp"
+
+namespace mlpgr::method {
+
+using particles::Kind;
+
+struct PressureEquation::RowWork {
+  MlsResult mls;
+  std::vector<double> coef;
+  double rhs = 0.0;
+  std::size_t lowerOrder = 0, shepard = 0, empty = 0;
+
+  void count(const MlsResult& r, MlsBasis basis) {
+    if (r.order == MlsOrder::None) {
+      ++empty;
+    } else if (r.order == MlsOrder::Shepard) {
+      ++shepard;
+    } else if (static_cast<int>(r.order) < static_cast<int>(basis)) {
+      ++lowerOrder;
+    }
+  }
+};
+
+PressureEquation::PressureEquation(PressureEquationSettings settings)
+    : settings_(settings), mls_(settings.basis) {}
+
+void PressureEquation::classifyRows(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                                    const particles::NeighbourList& neighbours, double dx) {
+  const std::size_t n = set.size();
+  rowType_.resize(n);
+  const double rw2 = std::pow(settings_.mlsSupport * dx, 2);
+  // A wet boundary particle needs an inner fluid particle in its support: under a film of surface
+  // particles only, its Neumann row would couple to nothing but p = 0 nodes (a singular block);
+  // the pressure there is atmospheric to O(rho g dx), so it takes p = 0.
+  const auto touchesInnerFluid = [&](std::size_t i) {
+    for (const std::int32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j)
+      if (set.kind[static_cast<std::size_t>(*j)] == Kind::Inner &&
+          (positions[static_cast<std::size_t>(*j)] - positions[i]).squaredNorm() < rw2)
+        return true;
+    return false;
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kind k = set.kind[i];
+    if (!active_[i] || k == Kind::FreeSurface)
+      rowType_[i] = RowType::Dirichlet;
+    else if (k == Kind::Inner)
+      rowType_[i] = RowType::Inner;
+    else if (particles::isBoundary(k))
+      rowType_[i] = touchesInnerFluid(i) ? RowType::Neumann : RowType::Dirichlet;
+    else
+      rowType_[i] = RowType::Dummy;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (rowType_[i] == RowType::Dummy &&
+        (set.parent[i] < 0 || rowType_[static_cast<std::size_t>(set.parent[i])] != RowType::Neumann))
+      rowType_[i] = RowType::Dirichlet;
+}
+
+void PressureEquation::innerRow(std::size_t i, const std::vector<Vec2>& positions, const std::vector<Vec2>& uStar,
+                                const particles::NeighbourList& neighbours, double dx, double dt,
+                                const std::uint8_t* active, RowWork& w) const {
+  const std::int32_t* cb = neighbours.begin(i);
+  const std::int32_t* ce = neighbours.end(i);
+  const double rw = settings_.mlsSupport * dx;
+  const double R = settings_.rankineRadius * dx;
+  const int K = settings_.circlePoints;
+  w.coef.assign(static_cast<std::size_t>(ce - cb), 0.0);
+  w.rhs = 0.0;
+  mls_.evaluate(positions[i], rw, cb, ce, positions, false, w.mls, active);
+  w.count(w.mls, settings_.basis);
+  for (std::size_t k = 0; k < w.mls.nodes.size(); ++k) w.coef[static_cast<std::size_t>(w.mls.local[k])] -= w.mls.phi[k];
+  double flux = 0.0;
+  for (int k = 0; k < K; ++k) {
+    const double theta = 2.0 * pi * k / K;
+    const Vec2 e(std::cos(theta), std::sin(theta));
+    mls_.evaluate(positions[i] + R * e, rw, cb, ce, positions, false, w.mls, active);
+    w.count(w.mls, settings_.basis);
+    Vec2 u = Vec2::Zero();
+    for (std::size_t m = 0; m < w.mls.nodes.size(); ++m) {
+      w.coef[static_cast<std::size_t>(w.mls.local[m])] += w.mls.phi[m] / K;
+      u += w.mls.phi[m] * uStar[static_cast<std::size_t>(w.mls.nodes[m])];
+    }
+    flux += u.dot(e);
+  }
+  const double scale = 4.0 / (R * R);
+  for (double& c : w.coef) c *= scale;
+  w.rhs = 2.0 * settings_.rho / (R * K * dt) * flux;
+}
+
+void PressureEquation::neumannRow(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                                  const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
+                                  const particles::NeighbourList& neighbours, double dx, double dt,
+                                  RowWork& w) const {
+  const std::int32_t* cb = neighbours.begin(i);
+  const std::int32_t* ce = neighbours.end(i);
+  w.coef.assign(static_cast<std::size_t>(ce - cb), 0.0);
+  mls_.evaluate(positions[i], settings_.mlsSupport * dx, cb, ce, positions, true, w.mls, active_);
+  w.count(w.mls, settings_.basis);
+  const Vec2& n = set.normal[i];
+  for (std::size_t m = 0; m < w.mls.nodes.size(); ++m)
+    w.coef[static_cast<std::size_t>(w.mls.local[m])] = n.x() * w.mls.dphiX[m] + n.y() * w.mls.dphiZ[m];
+  w.rhs = settings_.rho / dt * n.dot(uStar[i] - boundaryVelocity[i]);
+}
+
+void PressureEquation::assemble(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                                const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
+                                const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active,
+                                double dx, double dt) {
+  const std::size_t n = set.size();
+  active_ = active.data();
+  classifyRows(set, positions, neighbours, dx);
+  rowStart_.resize(n + 1);
+  rowStart_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) rowStart_[i + 1] = rowStart_[i] + static_cast<std::int64_t>(neighbours.count(i)) + 1;
+  cols_.resize(static_cast<std::size_t>(rowStart_[n]));
+  vals_.resize(cols_.size());
+  rowCount_.resize(n);
+  rhs_.resize(static_cast<Eigen::Index>(n));
+  std::size_t lowerOrder = 0, shepard = 0, empty = 0;
+#pragma omp parallel reduction(+ : lowerOrder, shepard, empty)
+  {
+    RowWork w;
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      std::int32_t* col = cols_.data() + rowStart_[i];
+      double* val = vals_.data() + rowStart_[i];
+      std::int32_t count = 0;
+      double rhs = 0.0;
+      const RowType type = rowType_[i];
+      if (type == RowType::Inner || type == RowType::Neumann) {
+        if (type == RowType::Inner)
+          innerRow(i, positions, uStar, neighbours, dx, dt, active_, w);
+        else
+          neumannRow(i, set, positions, uStar, boundaryVelocity, neighbours, dx, dt, w);
+        const std::int32_t* cb = neighbours.begin(i);
+        for (std::size_t m = 0; m < w.coef.size(); ++m)
+          if (w.coef[m] != 0.0) {
+            col[count] = cb[m];
+            val[count++] = w.coef[m];
+          }
+        rhs = w.rhs;
+      } else if (type == RowType::Dummy) {
+        const auto p = static_cast<std::size_t>(set.parent[i]);
+        const Vec2& np = set.normal[p];
+        col[count] = static_cast<std::int32_t>(i);
+        val[count++] = 1.0;
+        col[count] = static_cast<std::int32_t>(p);
+        val[count++] = -1.0;
+        rhs = (positions[i] - positions[p]).dot(np) * settings_.rho / dt * np.dot(uStar[p] - boundaryVelocity[p]);
+      }
+      if (count == 0) {  // Dirichlet p = 0, or a row whose support was empty
+        col[count] = static_cast<std::int32_t>(i);
+        val[count++] = 1.0;
+        rhs = 0.0;
+      }
+      rowCount_[i] = count;
+      rhs_[static_cast<Eigen::Index>(i)] = rhs;
+    }
+    lowerOrder += w.lowerOrder;
+    shepard += w.shepard;
+    empty += w.empty;
+  }
+  stats_ = AssemblyStats{};
+  for (std::size_t i = 0; i < n; ++i) switch (rowType_[i]) {
+      case RowType::Inner: ++stats_.innerRows; break;
+      case RowType::Neumann: ++stats_.neumannRows; break;
+      case RowType::Dirichlet: ++stats_.dirichletRows; break;
+      case RowType::Dummy: ++stats_.dummyRows; break;
+    }
+  stats_.lowerOrderFallbacks = lowerOrder;
+  stats_.shepardFallbacks = shepard;
+  stats_.emptySupports = empty;
+  buildMatrix(n);
+}
+
+void PressureEquation::buildMatrix(std::size_t n) {
+  // Compact the rows in place (each row only moves towards the front), then convert to CSC.
+  outer_.resize(n + 1);
+  std::int64_t out = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t start = rowStart_[i];
+    const std::int32_t count = rowCount_[i];
+    for (std::int32_t k = 0; k < count; ++k) {
+      cols_[static_cast<std::size_t>(out + k)] = cols_[static_cast<std::size_t>(start + k)];
+      vals_[static_cast<std::size_t>(out + k)] = vals_[static_cast<std::size_t>(start + k)];
+    }
+    outer_[i] = static_cast<int>(out);
+    out += count;
+  }
+  outer_[n] = static_cast<int>(out);
+  const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> rows(
+      static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(out), outer_.data(),
+      cols_.data(), vals_.data());
+  matrix_ = rows;
+}
+
+void PressureEquation::laplacian(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                                 const std::vector<Vec2>& field, const particles::NeighbourList& neighbours, double dx,
+                                 std::vector<Vec2>& out) const {
+  const std::size_t n = set.size();
+  out.assign(n, Vec2::Zero());
+#pragma omp parallel
+  {
+    RowWork w;
+#pragma omp for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (set.kind[i] != Kind::Inner) continue;
+      innerRow(i, positions, field, neighbours, dx, 1.0, nullptr, w);
+      const std::int32_t* cb = neighbours.begin(i);
+      Vec2 lap = Vec2::Zero();
+      for (std::size_t m = 0; m < w.coef.size(); ++m) lap += w.coef[m] * field[static_cast<std::size_t>(cb[m])];
+      out[i] = lap;
+    }
+  }
+}
+
+}  // namespace mlpgr::method

@@ -1,0 +1,92 @@
+#pragma once
+// Assembly of the MLPG_R pressure equation A P = B (paper Eqs. 13-14, METHOD.md Sec. 4).
+// Inner fluid particle i, Rankine source on a circle of radius R with K points x_k = x_i + R e_k:
+//   (4/R^2) [ (1/K) sum_k p(x_k) - p(x_i) ] = (2 rho / (R K dt)) sum_k u*(x_k).e_k
+// (the circle-average form scaled so that the row approximates lap p = (rho/dt) div u*), with p and
+// u* MLS interpolants of the nodal values. Free-surface particles and dry boundary particles:
+// p = 0. Wet boundary particles (wall, paddle, structure): Neumann row
+//   sum_j n.grad Phi_j(x_i) p_j = (rho/dt) n.(u*_i - U_i^{n+1}).
+// Dummy particles mirror their parent boundary particle at distance l along its normal:
+//   p_d - p_parent = l (rho/dt) n.(u*_parent - U_parent).
+// Units: p [Pa], positions [m], u* [m/s], rows of inner particles [Pa/m^2], Neumann rows [Pa/m].
+#include <cstdint>
+#include <vector>
+
+#include "linalg/LinearSolver.hpp"
+#include "mlpgr/MlsShapeFunctions.hpp"
+#include "particles/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace mlpgr::method {
+
+struct PressureEquationSettings {
+  MlsBasis basis = MlsBasis::Quadratic;
+  int circlePoints = 8;
+  double rankineRadius = 0.5;  ///< / dx
+  double mlsSupport = 2.6;     ///< / dx
+  double rho = 1000.0;
+};
+
+/// Counts of the interpolation quality per assembly (a quality signal for the log).
+struct AssemblyStats {
+  std::size_t innerRows = 0, neumannRows = 0, dirichletRows = 0, dummyRows = 0;
+  std::size_t lowerOrderFallbacks = 0;  ///< evaluations that dropped below the requested basis
+  std::size_t shepardFallbacks = 0;
+  std::size_t emptySupports = 0;
+};
+
+/// Which equation a particle's row holds.
+enum class RowType : std::uint8_t { Inner, Dirichlet, Neumann, Dummy };
+
+class PressureEquation {
+ public:
+  explicit PressureEquation(PressureEquationSettings settings);
+
+  /// Assembles A and B on `positions` (the r* configuration). `uStar` [m/s] per particle,
+  /// `boundaryVelocity` U^{n+1} per particle (used on boundary rows), neighbour list with radius
+  /// >= (mlsSupport + rankineRadius) dx. `active` from particles::markActive: inactive (dry)
+  /// particles get p = 0 and stay out of every interpolation.
+  void assemble(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
+                const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active, double dx,
+                double dt);
+
+  /// The discrete Laplacian (rows of inner particles without the rho/dt source) applied to a
+  /// vector field, for the viscous term: lap u at inner fluid particles, zero elsewhere.
+  void laplacian(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                 const std::vector<Vec2>& field, const particles::NeighbourList& neighbours, double dx,
+                 std::vector<Vec2>& out) const;
+
+  const linalg::SparseMatrix& matrix() const { return matrix_; }
+  const linalg::Vector& rhs() const { return rhs_; }
+  const std::vector<RowType>& rowTypes() const { return rowType_; }
+  const AssemblyStats& stats() const { return stats_; }
+
+ private:
+  struct RowWork;
+  void classifyRows(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                    const particles::NeighbourList& neighbours, double dx);
+  void innerRow(std::size_t i, const std::vector<Vec2>& positions, const std::vector<Vec2>& uStar,
+                const particles::NeighbourList& neighbours, double dx, double dt, const std::uint8_t* active,
+                RowWork& work) const;
+  void neumannRow(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                  const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
+                  const particles::NeighbourList& neighbours, double dx, double dt, RowWork& work) const;
+  void buildMatrix(std::size_t n);
+
+  PressureEquationSettings settings_;
+  MlsShapeFunctions mls_;
+  std::vector<RowType> rowType_;
+  const std::uint8_t* active_ = nullptr;
+  // Per-row entries in CSR form with capacity from the neighbour list, compacted into matrix_.
+  std::vector<std::int64_t> rowStart_;
+  std::vector<std::int32_t> rowCount_;
+  std::vector<int> outer_;
+  std::vector<std::int32_t> cols_;
+  std::vector<double> vals_;
+  linalg::Vector rhs_;
+  linalg::SparseMatrix matrix_;
+  AssemblyStats stats_;
+};
+
+}  // namespace mlpgr::method

@@ -1,0 +1,56 @@
+#pragma once
+// Simplified finite-difference interpolation (SFDI, Ma 2008; paper Eqs. 15-16): the gradient of a
+// nodal field f at particle i from its neighbours j with weights w_ij,
+//   n_m = sum_j dx_m^2/|r_ij|^2 w_ij,  a_mk = sum_j dx_m dx_k/|r_ij|^2 w_ij / n_m,
+//   C_m = sum_j (f_j - f_i) dx_m/|r_ij|^2 w_ij / n_m,
+//   f_x = (C_1 - a_12 C_2)/(1 - a_12 a_21),  f_z = (C_2 - a_21 C_1)/(1 - a_12 a_21),
+// exact for linear f on any cloud. The MPG variant replaces f_i by min_j f_j over the neighbours
+// (itself included). Units: gradient of f per metre.
+#include <cstdint>
+#include <vector>
+
+#include "core/Types.hpp"
+#include "particles/CellList.hpp"
+
+namespace mlpgr::method {
+
+/// The SFDI geometry of one point: the sums that do not depend on f.
+struct SfdiStencil {
+  double n1 = 0.0, n2 = 0.0, a12 = 0.0, a21 = 0.0;
+  bool valid = false;  ///< false where the neighbours do not span both directions
+};
+
+enum class SfdiWeight { CubicSpline, Gaussian };
+
+class SfdiGradient {
+ public:
+  SfdiGradient(double supportRadius, SfdiWeight weight = SfdiWeight::CubicSpline, double gaussianAlpha = 2.0)
+      : radius_(supportRadius), weight_(weight), alpha_(gaussianAlpha) {}
+
+  double weight(double distance) const;
+
+  /// Plain and MPG gradients of the scalar `f` at point `xi` (value `fi`) from candidates
+  /// [begin, end) at `positions` with values `f`. Returns false where the stencil is degenerate
+  /// (both gradients then zero). `include(j)` filters the neighbours.
+  template <class Include>
+  bool gradient(const Vec2& xi, double fi, const std::int32_t* begin, const std::int32_t* end,
+                const std::vector<Vec2>& positions, const std::vector<double>& f, Include&& include, Vec2& plain,
+                Vec2* mpg) const;
+
+  /// Gradient (rows: d/dx, d/dz) of a vector field at point xi with value ui.
+  template <class Include>
+  bool vectorGradient(const Vec2& xi, const Vec2& ui, const std::int32_t* begin, const std::int32_t* end,
+                      const std::vector<Vec2>& positions, const std::vector<Vec2>& u, Include&& include,
+                      Eigen::Matrix2d& grad) const;
+
+  double radius() const { return radius_; }
+
+ private:
+  double radius_;
+  SfdiWeight weight_;
+  double alpha_;
+};
+
+}  // namespace mlpgr::method
+
+#include "mlpgr/SfdiGradient.ipp"

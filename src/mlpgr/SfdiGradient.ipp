@@ -1,0 +1,92 @@
+#pragma once
+// Inline implementation of SfdiGradient (included from SfdiGradient.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "mlpgr/Kernels.hpp"
+
+namespace mlpgr::method {
+
+inline double SfdiGradient::weight(double distance) const {
+  const double s = distance / radius_;
+  return weight_ == SfdiWeight::CubicSpline ? cubicSpline(s) : truncatedGaussian(s, alpha_);
+}
+
+namespace detail {
+/// Solves the 2 x 2 SFDI system; false where it is degenerate.
+inline bool sfdiSolve(double n1, double n2, double a12raw, double c1raw, double c2raw, Vec2& g) {
+  if (!(n1 > 0.0) || !(n2 > 0.0)) return false;
+  const double a12 = a12raw / n1, a21 = a12raw / n2;
+  const double det = 1.0 - a12 * a21;
+  if (!(det > 1e-8)) return false;
+  const double c1 = c1raw / n1, c2 = c2raw / n2;
+  g = Vec2((c1 - a12 * c2) / det, (c2 - a21 * c1) / det);
+  return true;
+}
+}  // namespace detail
+
+template <class Include>
+bool SfdiGradient::gradient(const Vec2& xi, double fi, const std::int32_t* begin, const std::int32_t* end,
+                            const std::vector<Vec2>& positions, const std::vector<double>& f, Include&& include,
+                            Vec2& plain, Vec2* mpg) const {
+  const double r2max = radius_ * radius_;
+  double n1 = 0.0, n2 = 0.0, a12 = 0.0, c1 = 0.0, c2 = 0.0, s1 = 0.0, s2 = 0.0;
+  double fmin = fi;
+  for (const std::int32_t* jp = begin; jp != end; ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    if (!include(j)) continue;
+    const Vec2 d = positions[j] - xi;
+    const double d2 = d.squaredNorm();
+    if (d2 >= r2max || d2 <= 0.0) continue;
+    const double w = weight(std::sqrt(d2)) / d2;
+    n1 += d.x() * d.x() * w;
+    n2 += d.y() * d.y() * w;
+    a12 += d.x() * d.y() * w;
+    const double df = f[j] - fi;
+    c1 += df * d.x() * w;
+    c2 += df * d.y() * w;
+    s1 += d.x() * w;
+    s2 += d.y() * w;
+    fmin = std::min(fmin, f[j]);
+  }
+  plain = Vec2::Zero();
+  if (mpg) *mpg = Vec2::Zero();
+  if (!detail::sfdiSolve(n1, n2, a12, c1, c2, plain)) return false;
+  if (mpg) {
+    // C_m with f_min in place of f_i: C_m + (f_i - f_min) sum_j dx_m w / |r|^2.
+    const double shift = fi - fmin;
+    detail::sfdiSolve(n1, n2, a12, c1 + shift * s1, c2 + shift * s2, *mpg);
+  }
+  return true;
+}
+
+template <class Include>
+bool SfdiGradient::vectorGradient(const Vec2& xi, const Vec2& ui, const std::int32_t* begin, const std::int32_t* end,
+                                  const std::vector<Vec2>& positions, const std::vector<Vec2>& u, Include&& include,
+                                  Eigen::Matrix2d& grad) const {
+  const double r2max = radius_ * radius_;
+  double n1 = 0.0, n2 = 0.0, a12 = 0.0;
+  Vec2 c1 = Vec2::Zero(), c2 = Vec2::Zero();
+  for (const std::int32_t* jp = begin; jp != end; ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    if (!include(j)) continue;
+    const Vec2 d = positions[j] - xi;
+    const double d2 = d.squaredNorm();
+    if (d2 >= r2max || d2 <= 0.0) continue;
+    const double w = weight(std::sqrt(d2)) / d2;
+    n1 += d.x() * d.x() * w;
+    n2 += d.y() * d.y() * w;
+    a12 += d.x() * d.y() * w;
+    const Vec2 du = u[j] - ui;
+    c1 += du * (d.x() * w);
+    c2 += du * (d.y() * w);
+  }
+  grad.setZero();
+  Vec2 gx, gz;
+  if (!detail::sfdiSolve(n1, n2, a12, c1.x(), c2.x(), gx)) return false;
+  detail::sfdiSolve(n1, n2, a12, c1.y(), c2.y(), gz);
+  grad << gx.x(), gz.x(), gx.y(), gz.y();  // grad(r, c) = d u_c / d x_r
+  return true;
+}
+
+}  // namespace mlpgr::method

@@ -1,0 +1,50 @@
+#pragma once
+// IMLPG_R velocity interpolation (paper Eqs. 21-23): an inner particle moves to r_hat (modified
+// pressure gradient) while its physical velocity u^{n+1} belongs at the data site r^n + u^{n+1} dt.
+// The velocity at r_hat is the Gaussian-weighted Shepard average of the data-site velocities minus
+// the SFDI gradient at the particle's own data site dotted with the Shepard mean offset R_0:
+//   u(r_hat) = sum_j w_j u_j / sum_j w_j - grad u(r_I) . R_0,  R_0 = sum_j w_j (r_j - r_hat) / sum_j w_j.
+// This is Eq. 23 with the full SFDI gradient (Eqs. 15-16, cross terms a_mk kept), so linear velocity
+// fields are reproduced exactly. Units: m, m/s.
+#include "mlpgr/SfdiGradient.hpp"
+
+namespace mlpgr::method {
+
+class VelocityInterpolation {
+ public:
+  VelocityInterpolation(double supportRadius, double alpha)
+      : support_(supportRadius), alpha_(alpha), gradient_(supportRadius, SfdiWeight::Gaussian, alpha) {}
+
+  /// Velocity at `target` from data sites [begin, end) (positions `sites`, velocities `u`), with
+  /// `own` the index of the particle's own data site. `include(j)` filters data sites.
+  template <class Include>
+  Vec2 interpolate(const Vec2& target, std::size_t own, const std::int32_t* begin, const std::int32_t* end,
+                   const std::vector<Vec2>& sites, const std::vector<Vec2>& u, Include&& include) const {
+    double sumW = 0.0;
+    Vec2 sumU = Vec2::Zero(), sumD = Vec2::Zero();
+    const double r2max = support_ * support_;
+    for (const std::int32_t* jp = begin; jp != end; ++jp) {
+      const auto j = static_cast<std::size_t>(*jp);
+      if (!include(j)) continue;
+      const Vec2 d = sites[j] - target;
+      const double d2 = d.squaredNorm();
+      if (d2 >= r2max) continue;
+      const double w = truncatedGaussian(std::sqrt(d2) / support_, alpha_);
+      sumW += w;
+      sumU += w * u[j];
+      sumD += w * d;
+    }
+    if (!(sumW > 0.0)) return u[own];
+    Eigen::Matrix2d grad;
+    if (!gradient_.vectorGradient(sites[own], u[own], begin, end, sites, u, include, grad)) return u[own];
+    const Vec2 r0 = sumD / sumW;
+    return sumU / sumW - grad.transpose() * r0;
+  }
+
+ private:
+  double support_;
+  double alpha_;
+  SfdiGradient gradient_;
+};
+
+}  // namespace mlpgr::method

@@ -1,0 +1,46 @@
+#pragma once
+// Free-surface identification (METHOD.md Sec. 7): a fluid particle is on the surface when its
+// neighbourhood is one-sided. Candidate: |sum_j e_ij| / N_i > sumThreshold (e_ij the unit vector to
+// neighbour j within `radius`), or fewer than minNeighbours neighbours (droplets). Confirmation:
+// no particle lies within `scanRadius` inside the cone of half-angle coneHalfAngle around the
+// outward direction -sum_j e_ij. Lengths are in units of the particle spacing dx.
+#include <vector>
+
+#include "particles/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace mlpgr::particles {
+
+struct FreeSurfaceConfig {
+  double radius = 2.1;          ///< neighbourhood radius / dx
+  double sumThreshold = 0.23;   ///< |sum e_ij| / N_i above which a particle is a candidate
+  double scanRadius = 1.6;      ///< cone scan radius / dx
+  double coneHalfAngle = 45.0;  ///< cone half-angle [deg]
+  int minNeighbours = 7;        ///< fewer neighbours (itself excluded) within radius: always surface
+};
+
+/// Marks which particles take part in the pressure field: fluid particles, wet boundary particles
+/// (a fluid particle in front of it: within wetRadius * dx along the inward normal and 0.75 dx
+/// across it; or a boundary particle between two wet ones, as in a corner under water) and dummy particles of wet parents. Dry boundary particles (above the water,
+/// ahead of a front) are left out of surface detection and of every interpolation; their p is 0.
+void markActive(const ParticleSet& set, const std::vector<Vec2>& positions, const NeighbourList& neighbours,
+                double dx, double wetRadius, std::vector<std::uint8_t>& active);
+
+class FreeSurfaceDetector {
+ public:
+  explicit FreeSurfaceDetector(FreeSurfaceConfig config = {}) : config_(config) {}
+  /// Re-flags every fluid particle of `set` as Inner or FreeSurface from the neighbour list
+  /// `neighbours` (built on `positions` with radius >= config.radius * dx). Returns the number
+  /// of surface particles.
+  /// Only neighbours with active[j] != 0 count (nullptr: all).
+  std::size_t identify(ParticleSet& set, const std::vector<Vec2>& positions, const NeighbourList& neighbours,
+                       double dx, const std::uint8_t* active = nullptr) const;
+  const FreeSurfaceConfig& config() const { return config_; }
+
+ private:
+  bool isSurface(std::size_t i, const std::vector<Vec2>& positions, const NeighbourList& neighbours, double dx,
+                 const std::uint8_t* active) const;
+  FreeSurfaceConfig config_;
+};
+
+}  // namespace mlpgr::particles

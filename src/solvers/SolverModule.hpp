@@ -1,0 +1,63 @@
+#pragma once
+// The interface between the run-time loop and the physics (as OpenFOAM's foamRun calls named hooks
+// on a solver module). The loop owns time, writing and restart; the module owns the state.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/dictionary/Dictionary.hpp"
+#include "io/dictionary/KeySchema.hpp"
+#include "io/vtk/VtkPolyData.hpp"
+
+namespace mlpgr::solvers {
+
+/// What the loop tells a module about the case it runs in.
+struct CaseContext {
+  std::filesystem::path caseDir;
+  /// Name of the time directory the run starts from ("0", "1.25", ...).
+  std::string startTimeName;
+  double startTime = 0.0;
+};
+
+class SolverModule {
+ public:
+  virtual ~SolverModule() = default;
+  virtual std::string name() const = 0;
+
+  /// Reads the module's dictionaries (errors into `diagnostics`, all at once) and the state of the
+  /// start time directory `context.caseDir / context.startTimeName`.
+  virtual void read(const CaseContext& context, io::Diagnostics& diagnostics) = 0;
+  /// Restores state saved by writeState() (the `uniform/time` dictionary of the start time).
+  virtual void readState(const io::Dictionary& state) = 0;
+
+  /// Largest stable time step for Courant number `maxCo` (used when adjustTimeStep is on) [s].
+  virtual double maxDeltaT(double maxCo) const = 0;
+  /// Courant number of the current state for time step `dt` [-].
+  virtual double courantNumber(double dt) const = 0;
+
+  /// Advances the state from `time` to `time + dt`. Throws NumericalError on blow-up, leaving the
+  /// last written time intact (the loop does not write a failed state).
+  virtual void solveStep(double time, double dt) = 0;
+
+  /// Writes the module's files into the (temporary) time directory `dir`; returns their names
+  /// relative to `dir`, in the order the .pvd series should list them.
+  virtual std::vector<std::string> write(const std::filesystem::path& dir, double time,
+                                         io::vtk::Format format) const = 0;
+  /// Adds everything needed to continue the run to `state` (written as `uniform/time`).
+  virtual void writeState(io::Dictionary& state) const = 0;
+
+  /// One or more log lines of statistics of the last step (solver residual, counts, ...).
+  virtual std::vector<std::string> stepReport() const = 0;
+  /// Number of particles (for cost per particle-step).
+  virtual std::size_t particleCount() const = 0;
+
+  /// The dictionaries read() parsed and keeps alive, so that the loop and checkCase can report
+  /// entries nothing used (an error). Default: none (the module checks its own).
+  virtual std::vector<const io::Dictionary*> dictionaries() const { return {}; }
+};
+
+/// Creates the module named by `application`-level choice (e.g. "mlpgrFluid", "testBallistic").
+using SolverModuleFactory = std::unique_ptr<SolverModule> (*)();
+
+}  // namespace mlpgr::solvers

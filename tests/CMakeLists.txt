@@ -1,0 +1,6 @@
+# Tests mirror the source tree; ctest labels: unit, verification, regression, validation.
+foreach(dir unit/core unit/io/dictionary unit/io/vtk unit/linalg unit/geometry unit/particles unit/io/case unit/mlpgr unit/solvers verification regression validation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,2 @@
+fromA 1;
+#include "b.inc"

@@ -1,0 +1,2 @@
+fromB 1;
+#include "a.inc"

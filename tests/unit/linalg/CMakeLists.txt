@@ -1,0 +1,4 @@
+mlpgr_test(linalgTests
+  SOURCES LinearSolverTest.cpp
+  DEPENDS mlpgr::linalg
+  LABEL unit)

@@ -1,0 +1,1 @@
+mlpgr_test(mlpgrTests SOURCES MlsAndSfdiTest.cpp DEPENDS mlpgr::mlpgr LABEL unit)

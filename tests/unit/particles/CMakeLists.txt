@@ -1,0 +1,1 @@
+mlpgr_test(particlesTests SOURCES ParticlesTest.cpp DEPENDS mlpgr::particles LABEL unit)

@@ -1,0 +1,5 @@
+foreach(utility seedParticles checkCase)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${utility}/CMakeLists.txt)
+    add_subdirectory(${utility})
+  endif()
+endforeach()
