@@ -196,15 +196,24 @@ void FluidSolver::correct(double dt) {
   movePosition_.resize(n);
   const std::uint8_t* active = active_.data();
   const auto activeOnly = [active](std::size_t j) { return active[j] != 0; };
+  const auto activeBelowSurface = [this, active](std::size_t j) {
+    return active[j] != 0 && set_.kind[j] != Kind::FreeSurface;
+  };
   std::size_t degenerate = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : degenerate)
   for (std::size_t i = 0; i < n; ++i) {
     const Kind k = set_.kind[i];
     if (k == Kind::Dummy) continue;
     Vec2 grad, gradMpg;
-    if (!sfdi.gradient(predicted_[i], set_.pressure[i], neighbours_.begin(i), neighbours_.end(i), predicted_,
-                       set_.pressure, activeOnly, grad, &gradMpg))
-      ++degenerate;
+    // A surface particle's gradient comes from the particles below it only: with its surface
+    // neighbours (p = 0 at other heights) in the stencil, a particle pushed below its neighbours
+    // would lose its support and sink further (a zig-zag surface instability).
+    const bool ok = k == Kind::FreeSurface
+                        ? sfdi.gradient(predicted_[i], 0.0, neighbours_.begin(i), neighbours_.end(i), predicted_,
+                                        set_.pressure, activeBelowSurface, grad, &gradMpg)
+                        : sfdi.gradient(predicted_[i], set_.pressure[i], neighbours_.begin(i), neighbours_.end(i),
+                                        predicted_, set_.pressure, activeOnly, grad, &gradMpg);
+    if (!ok) ++degenerate;
     if (particles::isBoundary(k)) {
       // Data for the IMLPG_R interpolation only; the stored velocity is reset by slipVelocities().
       Vec2 u = uStar_[i] - dt / rho * grad;

@@ -40,7 +40,9 @@ std::string readText(const fs::path& file) {
 
 void writeText(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 struct RunResult {
   int exitCode = -1;
@@ -101,7 +103,8 @@ bool setEntry(const fs::path& file, const std::string& key, const std::string& v
 
 /// Renames the entry `key`, keeping its value (the misspelling test).
 bool renameEntry(const fs::path& file, const std::string& key, const std::string& newKey) {
-  return editEntryLine(file, key, [&](std::string line) { return line.replace(line.find(key), key.size(), newKey); });
+  return editEntryLine(file, key,
+                       [&](std::string line) { return line.replace(line.find(key), key.size(), newKey); });
 }
 
 struct TimeDirectory {
@@ -178,8 +181,9 @@ TEST_P(CaseTemplateRegression, ShortRunWritesConsistentTimeDirectories) {
   ASSERT_TRUE(setEntry(controlDict, "writeInterval", std::to_string(shortRunWriteSteps)));
 
   // The template's own Allrun (seedParticles, then mlpgrFsiFoam), with the built programs on PATH.
-  const RunResult run = runShell("PATH='" + binDir.string() + "':\"$PATH\" '" + (dir / "Allrun").string() + "'",
-                                 dir.parent_path() / (name + ".Allrun.log"));
+  const RunResult run =
+      runShell("PATH='" + binDir.string() + "':\"$PATH\" '" + (dir / "Allrun").string() + "'",
+               dir.parent_path() / (name + ".Allrun.log"));
   ASSERT_EQ(run.exitCode, 0) << run.output << readText(dir / "log.mlpgrFsiFoam");
   ASSERT_TRUE(fs::exists(dir / "log.mlpgrFsiFoam"));
 
