@@ -71,3 +71,18 @@ TEST(InitialElevationRigidPlateCase, GaugeAtPointSevenFollowsLinearTheory) {
               rms, 100 * rms / a);
   EXPECT_LE(rms, 0.12 * a);
 }
+
+// Validation label (long: about ten minutes): halving the spacing (dx/dt kept at 7.8 m/s) reduces
+// the RMS difference, as the issue asks.
+TEST(InitialElevationRigidPlateCase, FineSpacingIsCloserToLinearTheory) {
+  testsupport::CaseRunner coarse("initialElevationRigidPlate", "initialElevationRigidPlateCoarse");
+  ASSERT_EQ(coarse.seedAndRun(), 0);
+  testsupport::CaseRunner fine("initialElevationRigidPlate", "initialElevationRigidPlateFine");
+  fine.set("system/seedParticlesDict", "dx", "0.025");
+  fine.set("system/controlDict", "deltaT", "0.0032");
+  ASSERT_EQ(fine.seedAndRun(), 0) << "see " << fine.dir() / "log.mlpgrFsiFoam";
+  const double rmsCoarse = rmsDifference(coarse, 0.05), rmsFine = rmsDifference(fine, 0.025);
+  std::printf("initialElevationRigidPlate: RMS difference %.1f %% of a at dx = 0.05 m, %.1f %% at dx = 0.025 m\n",
+              100 * rmsCoarse / a, 100 * rmsFine / a);
+  EXPECT_LT(rmsFine, rmsCoarse);
+}
