@@ -58,6 +58,9 @@ const io::DictSchema& mlpgrSchemesSchema() {
        io::scalarKey("interpolationSupport", "2.1", "dx", "IMLPG_R velocity interpolation support (Eqs. 21-23)",
                      1.2, 5.0),
        io::scalarKey("interpolationAlpha", "2", "-", "alpha of the Gaussian weight (Eq. 21)", 0.1, 10.0),
+       io::scalarKey("densityWeight", "0", "-", "alpha of paper Eq. 9: share of the density-invariance source "
+                     "(particle compression) in the pressure equation (Ma & Zhou 2009: 0.1-0.2; the paper: 0)",
+                     0.0, 1.0),
        io::scalarKey("wetRadius", "2", "dx", "A boundary particle with a fluid particle this far in front of it "
                      "(along its normal, within 0.75 dx across) is wet (Neumann row); dry ones have p = 0 and stay "
                      "out of interpolations", 0.5, 4.0),
@@ -129,6 +132,7 @@ SchemeSettings readSchemes(const io::Dictionary& dict, io::Diagnostics& diagnost
   s.gradientSupport = r.scalar("gradientSupport");
   s.interpolationSupport = r.scalar("interpolationSupport");
   s.interpolationAlpha = r.scalar("interpolationAlpha");
+  s.densityWeight = r.scalar("densityWeight");
   s.wetRadius = r.scalar("wetRadius");
   s.wallClearance = r.scalar("wallClearance");
   s.domainMargin = r.scalar("domainMargin");

@@ -28,6 +28,7 @@ struct SchemeSettings {
   double gradientSupport = 2.1;    ///< SFDI support radius / dx
   double interpolationSupport = 2.1;  ///< IMLPG_R velocity interpolation support / dx (Eq. 21)
   double interpolationAlpha = 2.0;    ///< alpha of the Gaussian weight, Eq. 21
+  double densityWeight = 0.0;      ///< alpha of Eq. 9 (density-invariance share of the source)
   double wetRadius = 2.0;          ///< a boundary particle with fluid this far in front (/ dx) is wet
   double wallClearance = 0.5;      ///< fluid particles are kept this far (/ dx) on the fluid side of walls
   double domainMargin = 10.0;      ///< particles farther than this (/ dx) outside the walls' box: error

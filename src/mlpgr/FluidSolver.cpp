@@ -70,6 +70,10 @@ void FluidSolver::readState(const io::Dictionary& state) {
     e->used = true;
     step_ = static_cast<long long>(e->tokens.at(0).asNumber());
   }
+  if (const io::Entry* e = state.findEntry("referenceNumberDensity")) {
+    e->used = true;
+    referenceDensity_ = e->tokens.at(0).asNumber();
+  }
 }
 
 void FluidSolver::initialise() {
@@ -81,6 +85,7 @@ void FluidSolver::initialise() {
   pe.rankineRadius = s.rankineRadius;
   pe.mlsSupport = s.mlsSupport;
   pe.rho = config_.physical.rho;
+  pe.densityWeight = config_.schemes.densityWeight;
   equation_ = std::make_unique<PressureEquation>(pe);
   linearSolver_ = linalg::makeLinearSolver(config_.solution.solver);
   tNeighbours_ = timing_.phase("neighbours");
@@ -165,10 +170,36 @@ void FluidSolver::predict(double dt) {
     if (set_.kind[i] == Kind::Dummy && set_.parent[i] >= 0) uStar_[i] = uStar_[static_cast<std::size_t>(set_.parent[i])];
 }
 
+double FluidSolver::numberDensity(std::size_t i, const std::vector<Vec2>& positions) const {
+  const SfdiGradient kernel(config_.schemes.gradientSupport * dx_);
+  double n = 0.0;
+  for (const std::int32_t* jp = neighbours_.begin(i); jp != neighbours_.end(i); ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    if (j != i && active_[j]) n += kernel.weight((positions[j] - positions[i]).norm());
+  }
+  return n;
+}
+
+void FluidSolver::computeCompression() {
+  const std::size_t n = set_.size();
+  compression_.assign(n, 0.0);
+  if (referenceDensity_ <= 0.0) {
+    // n0: the largest number density of the fluid at the first step (the interior of the lattice).
+    for (std::size_t i = 0; i < n; ++i)
+      if (set_.kind[i] == Kind::Inner) referenceDensity_ = std::max(referenceDensity_, numberDensity(i, predicted_));
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (set_.kind[i] == Kind::Inner)
+      compression_[i] = std::max(0.0, numberDensity(i, predicted_) / referenceDensity_ - 1.0);
+}
+
 void FluidSolver::solvePressure(double dt) {
   {
     ScopedTimer timer(timing_, tAssembly_);
-    equation_->assemble(set_, predicted_, uStar_, boundaryVelocity_, neighbours_, active_, dx_, dt);
+    if (config_.schemes.densityWeight > 0.0) computeCompression();
+    equation_->assemble(set_, predicted_, uStar_, boundaryVelocity_, neighbours_, active_, dx_, dt,
+                        config_.schemes.densityWeight > 0.0 ? &compression_ : nullptr);
   }
   {
     ScopedTimer timer(timing_, tFactorisation_);
@@ -372,6 +403,10 @@ std::vector<std::string> FluidSolver::write(const std::filesystem::path& dir, do
 
 void FluidSolver::writeState(io::Dictionary& state) const {
   state.setValue("fluidSteps", std::to_string(step_));
+  std::ostringstream n0;
+  n0.precision(17);
+  n0 << referenceDensity_;
+  state.setValue("referenceNumberDensity", n0.str());
 }
 
 std::vector<const io::Dictionary*> FluidSolver::dictionaries() const {

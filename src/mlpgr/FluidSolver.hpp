@@ -59,6 +59,8 @@ class FluidSolver : public solvers::SolverModule {
   void predict(double dt);
   void findNeighbours(const std::vector<Vec2>& positions);
   void solvePressure(double dt);
+  double numberDensity(std::size_t i, const std::vector<Vec2>& positions) const;
+  void computeCompression();
   void correct(double dt);
   void interpolateVelocities();
   void slipVelocities();
@@ -84,6 +86,8 @@ class FluidSolver : public solvers::SolverModule {
   // Work arrays reused every step.
   std::vector<Vec2> startPosition_, predicted_, uStar_, boundaryVelocity_, laplacianU_, dataSite_, uNew_, movePosition_;
   std::vector<std::uint8_t> active_;
+  std::vector<double> compression_;  ///< max(0, n*/n0 - 1) per particle (densityWeight > 0)
+  double referenceDensity_ = 0.0;    ///< n0: particle number density of the initial interior
   linalg::Vector pressure_;
 
   FluidStepStats stats_;

@@ -110,7 +110,8 @@ void PressureEquation::neumannRow(std::size_t i, const particles::ParticleSet& s
 void PressureEquation::assemble(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                                 const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
                                 const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active,
-                                double dx, double dt) {
+                                double dx, double dt, const std::vector<double>* compression) {
+  const double alpha = compression ? settings_.densityWeight : 0.0;
   const std::size_t n = set.size();
   active_ = active.data();
   classifyRows(set, positions, neighbours, dx);
@@ -133,9 +134,10 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
       double rhs = 0.0;
       const RowType type = rowType_[i];
       if (type == RowType::Inner || type == RowType::Neumann) {
-        if (type == RowType::Inner)
+        if (type == RowType::Inner) {
           innerRow(i, positions, uStar, neighbours, dx, dt, active_, w);
-        else
+          if (alpha > 0.0) w.rhs = (1.0 - alpha) * w.rhs - alpha * settings_.rho * (*compression)[i] / (dt * dt);
+        } else
           neumannRow(i, set, positions, uStar, boundaryVelocity, neighbours, dx, dt, w);
         const std::int32_t* cb = neighbours.begin(i);
         for (std::size_t m = 0; m < w.coef.size(); ++m)

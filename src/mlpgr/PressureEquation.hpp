@@ -8,6 +8,9 @@
 //   sum_j n.grad Phi_j(x_i) p_j = (rho/dt) n.(u*_i - U_i^{n+1}).
 // Dummy particles mirror their parent boundary particle at distance l along its normal:
 //   p_d - p_parent = l (rho/dt) n.(u*_parent - U_parent).
+// With densityWeight alpha > 0 (paper Eq. 9), inner rows get (1 - alpha) of the divergence source plus
+// -alpha rho c_i / dt^2, c_i = max(0, n*_i / n0 - 1) the compression of the particle number density
+// (only compression counts: the truncated support at the surface is not a density deficit).
 // Units: p [Pa], positions [m], u* [m/s], rows of inner particles [Pa/m^2], Neumann rows [Pa/m].
 #include <cstdint>
 #include <vector>
@@ -25,6 +28,9 @@ struct PressureEquationSettings {
   double rankineRadius = 0.5;  ///< / dx
   double mlsSupport = 2.6;     ///< / dx
   double rho = 1000.0;
+  /// alpha of paper Eq. 9: weight of the density-invariance source alpha rho (1 - n*/n0) / dt^2
+  /// against (1 - alpha) (rho/dt) div u*; 0 is the paper's choice (pure velocity divergence).
+  double densityWeight = 0.0;
 };
 
 /// Counts of the interpolation quality per assembly (a quality signal for the log).
@@ -49,7 +55,7 @@ class PressureEquation {
   void assemble(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                 const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
                 const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active, double dx,
-                double dt);
+                double dt, const std::vector<double>* compression = nullptr);
 
   /// The discrete Laplacian (rows of inner particles without the rho/dt source) applied to a
   /// vector field, for the viscous term: lap u at inner fluid particles, zero elsewhere.

@@ -1,9 +1,9 @@
 // caseTemplates/damBreak (column a = 0.5 m wide, 2a high, dx = a/20) through the programs: the surge
 // front Z = x_front / a against Martin & Moyce (1952) at T = t sqrt(2 g / a) in [0.5, 2]
 // (caseTemplates/damBreak/reference/surgeFront.csv, MIT, from TrixiParticles.jl). The front is the
-// largest x of the fluid particles within 0.2 a of the floor. The issue asks for an RMS relative
-// error of at most 10 %; the solver reaches 13-14 % (the front lags, at dx = a/20 and a/40 alike), so
-// this test holds the measured level with a 2-point margin (15 %) and the gap is reported, not hidden.
+// largest x of the fluid particles within 0.2 a of the floor. The bound is the issue's: an RMS
+// relative error of at most 10 % (measured: 9.5 % with the template's densityWeight 0.2 and
+// dt = 0.0025 s; 13.4 % with the paper's alpha = 0).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,7 +37,6 @@ TEST(DamBreakCase, SurgeFrontFollowsMartinMoyce) {
   const auto reference = readSurgeFront();
   ASSERT_GE(reference.size(), 8u) << "reference/surgeFront.csv missing or empty";
   testsupport::CaseRunner c("damBreak", "damBreak");
-  c.set("system/controlDict", "writeInterval", "0.01");
   ASSERT_EQ(c.seedAndRun(), 0) << "see " << c.dir() / "log.mlpgrFsiFoam";
   const double a = 0.5, timeScale = std::sqrt(2.0 * 9.81 / a);
   std::vector<double> T, Z;
@@ -63,5 +62,5 @@ TEST(DamBreakCase, SurgeFrontFollowsMartinMoyce) {
   }
   const double rms = std::sqrt(sum2 / n);
   std::printf("damBreak: RMS relative error of the surge front %.1f %% over %d points (T in [0.5, 2])\n", 100 * rms, n);
-  EXPECT_LE(rms, 0.15);
+  EXPECT_LE(rms, 0.10);
 }

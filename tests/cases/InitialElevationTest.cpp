@@ -2,8 +2,8 @@
 // exact linear solution of a closed tank, computed here from the cosine series of the initial hump
 //   eta(x, t) = sum_n a_n cos(k_n x) cos(w_n t),  k_n = n pi / L,  w_n^2 = g k_n tanh(k_n h),
 // a_n the cosine coefficients of eta(x, 0) (the n = 0 term is the raised mean level). The RMS
-// difference over 0-4 s is compared with the amplitude a. The issue asks for at most 10 % of a at
-// dx = 0.05 m; the solver reaches 10.4 %, so the test holds 12 % and the gap is reported.
+// difference over 0-4 s is compared with the amplitude a: at most 10 % of a at dx = 0.05 m (the
+// issue's bound; measured 9.8 % at the template's dt = 0.01 s, 10.3 % at the paper's 0.0064 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,17 +69,17 @@ TEST(InitialElevationRigidPlateCase, GaugeAtPointSevenFollowsLinearTheory) {
   const double rms = rmsDifference(c, 0.05);
   std::printf("initialElevationRigidPlate dx = 0.05 m: RMS difference at x = 0.7 m over 0-4 s %.5f m = %.1f %% of a\n",
               rms, 100 * rms / a);
-  EXPECT_LE(rms, 0.12 * a);
+  EXPECT_LE(rms, 0.10 * a);
 }
 
-// Validation label (long: about ten minutes): halving the spacing (dx/dt kept at 7.8 m/s) reduces
-// the RMS difference, as the issue asks.
+// Validation label (long: several minutes): halving the spacing (dx/dt kept at 5 m/s) reduces the
+// RMS difference, as the issue asks.
 TEST(InitialElevationRigidPlateCase, FineSpacingIsCloserToLinearTheory) {
   testsupport::CaseRunner coarse("initialElevationRigidPlate", "initialElevationRigidPlateCoarse");
   ASSERT_EQ(coarse.seedAndRun(), 0);
   testsupport::CaseRunner fine("initialElevationRigidPlate", "initialElevationRigidPlateFine");
   fine.set("system/seedParticlesDict", "dx", "0.025");
-  fine.set("system/controlDict", "deltaT", "0.0032");
+  fine.set("system/controlDict", "deltaT", "0.005");
   ASSERT_EQ(fine.seedAndRun(), 0) << "see " << fine.dir() / "log.mlpgrFsiFoam";
   const double rmsCoarse = rmsDifference(coarse, 0.05), rmsFine = rmsDifference(fine, 0.025);
   std::printf("initialElevationRigidPlate: RMS difference %.1f %% of a at dx = 0.05 m, %.1f %% at dx = 0.025 m\n",

@@ -174,13 +174,21 @@ def fieldValues(particles, field):
   raise ValueError(field)
 
 
+def snapshotLegend(axes):
+  """Legend on one line just above the axes (the title is the figure's), with small markers."""
+  legend = axes.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=6, fontsize="small",
+                       frameon=False, borderaxespad=0.2)
+  for handle in getattr(legend, "legend_handles", None) or legend.legendHandles:
+    handle.set_sizes([30.0])
+
+
 def drawKinds(axes, particles, size):
   for kind, name in KIND_NAMES.items():
     mask = particles.kind == kind
     if mask.any():
       axes.scatter(particles.x[mask], particles.z[mask], s=size, c=KIND_COLOURS[kind], label=name,
                    linewidths=0)
-  axes.legend(loc="upper right", fontsize="small")
+  snapshotLegend(axes)
 
 
 def drawField(figure, axes, particles, field, size):
@@ -194,8 +202,9 @@ def drawField(figure, axes, particles, field, size):
                       linewidths=0, label="fluid")
   axes.scatter(particles.x[surface], particles.z[surface], s=size, facecolors="none",
                edgecolors="tab:red", linewidths=0.8, label="free surface")
-  figure.colorbar(dots, ax=axes, label=label, shrink=0.8)
-  axes.legend(loc="upper right", fontsize="small")
+  colourAxes = axes.inset_axes([1.015, 0.0, 0.015, 1.0])  # follows the equal-aspect box
+  figure.colorbar(dots, cax=colourAxes, label=label)
+  snapshotLegend(axes)
 
 
 def snapshot(args):
@@ -215,8 +224,8 @@ def snapshot(args):
             bbox={"facecolor": "white", "edgecolor": "0.7"})
   axes.set_xlabel("x [m]")
   axes.set_ylabel("z [m]")
-  axes.set_title(f"{caseName(args.case)}: particles at t = {particles.time:.3f} s "
-                 f"(dx = {particles.dx:g} m, {len(particles.x)} particles)")
+  figure.suptitle(f"{caseName(args.case)}: {len(particles.x)} particles, dx = {particles.dx:g} m, "
+                  f"t = {particles.time:.3f} s")
   saveFigure(figure, args.o, args.dpi)
 
 
@@ -317,6 +326,8 @@ def gauge(args):
     solution, name = EXACT_SOLUTIONS[args.exact]
     tExact = np.linspace(0, tMax, 2000)
     axes.plot(tExact, solution(args.x, tExact, gravity) * 1000, "k--", lw=1, label=name)
+  if args.ylim:
+    axes.set_ylim(args.ylim)
   axes.set_xlabel("t [s]")
   axes.set_ylabel(r"$\eta$ [mm]")
   reference = f" vs {EXACT_SOLUTIONS[args.exact][1]}" if args.exact else ""
@@ -399,6 +410,7 @@ def parseArguments(argv):
   probe.add_argument("-label", action="append", help="legend label of each -case, in order")
   probe.add_argument("-x", type=float, required=True, help="gauge position [m]")
   probe.add_argument("-level", type=float, default=1.0, help="still-water level h [m] (default 1)")
+  probe.add_argument("-ylim", type=float, nargs=2, metavar=("A", "B"), help="elevation range [mm]")
   probe.add_argument("-exact", choices=sorted(EXACT_SOLUTIONS), help="overlay an exact linear solution")
 
   hydro = addSubcommand(commands, "pressure", pressure, "pressure against hydrostatic at the last time",
