@@ -1,5 +1,1 @@
-foreach(bench caseBenchmark)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
-    add_subdirectory(${bench})
-  endif()
-endforeach()
+add_subdirectory(caseBenchmark)

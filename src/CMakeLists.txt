@@ -1,6 +1,11 @@
-# One library per folder; dependencies point one way (see ARCHITECTURE.md).
-foreach(module core io/dictionary io/vtk linalg geometry particles io/case mlpgr solvers)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+# One library per folder; dependencies point one way (see ARCHITECTURE.md):
+# core <- dictionary, vtkio, linalg, geometry <- particles <- casedir, mlpgr <- solvers.
+add_subdirectory(core)
+add_subdirectory(io/dictionary)
+add_subdirectory(io/vtk)
+add_subdirectory(linalg)
+add_subdirectory(geometry)
+add_subdirectory(particles)
+add_subdirectory(io/case)
+add_subdirectory(mlpgr)
+add_subdirectory(solvers)

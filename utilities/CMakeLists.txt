@@ -1,5 +1,4 @@
-foreach(utility seedParticles checkCase)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${utility}/CMakeLists.txt)
-    add_subdirectory(${utility})
-  endif()
-endforeach()
+add_subdirectory(seedParticles)
+add_subdirectory(checkCase)
+# Post-processing scripts (Debian's /usr/bin/python3 with python3-vtk9 and python3-matplotlib).
+install(PROGRAMS plotCase/plotCase.py plotCase/gaugeStats.py DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,4 +1,2 @@
-# checkCase reads the case with the fluid module, so it links once mlpgr::mlpgr exists.
-if(TARGET mlpgr::mlpgr)
-  mlpgr_executable(checkCase SOURCES main.cpp DEPENDS mlpgr::solvers mlpgr::mlpgr)
-endif()
+# checkCase reads the case with the fluid module, as the solver does.
+mlpgr_executable(checkCase SOURCES main.cpp DEPENDS mlpgr::solvers mlpgr::mlpgr)
