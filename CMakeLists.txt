@@ -29,8 +29,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED COMPONENTS UMFPACK KLU CHOLMOD)
 find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
+# mlpgr::openmp: OpenMP where it pays (neighbour search, assembly, gradients), or nothing.
+add_library(mlpgr_openmp INTERFACE)
+add_library(mlpgr::openmp ALIAS mlpgr_openmp)
 if(MLPGR_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_link_libraries(mlpgr_openmp INTERFACE OpenMP::OpenMP_CXX)
 endif()
 
 add_subdirectory(src)

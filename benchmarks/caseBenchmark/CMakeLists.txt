@@ -1,2 +1,2 @@
 add_executable(caseBenchmark caseBenchmark.cpp)
-target_link_libraries(caseBenchmark PRIVATE mlpgr::build_flags mlpgr::mlpgr OpenMP::OpenMP_CXX)
+target_link_libraries(caseBenchmark PRIVATE mlpgr::build_flags mlpgr::mlpgr)

@@ -4,7 +4,9 @@
 // all, the size of the paper's 16,856-particle solitary-wave run), dt = 0.01 s.
 // Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] [basis=linear|quadratic]
 // Threads: OMP_NUM_THREADS. Prints figures; asserts nothing.
+#ifdef _OPENMP
 #include <omp.h>
+#endif
 
 #include <cmath>
 #include <cstdio>
@@ -46,6 +48,14 @@ particles::ParticleSet humpTank(double length, double depth, double dx) {
 
 }  // namespace
 
+int threadCount() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 20;
   const std::string solverWord = argc > 2 ? argv[2] : "UMFPACK";
@@ -66,7 +76,7 @@ int main(int argc, char** argv) {
   const double wall = wallClockSeconds() - start;
   const double particleSteps = static_cast<double>(steps) * static_cast<double>(solver.particleCount());
   std::printf("caseBenchmark: %zu particles, %d steps, %s, %s basis, %d thread(s)\n", solver.particleCount(), steps,
-              solverWord.c_str(), basis.c_str(), omp_get_max_threads());
+              solverWord.c_str(), basis.c_str(), threadCount());
   const auto& t = solver.timing();
   for (std::size_t k = 0; k < t.names().size(); ++k)
     std::printf("  %-14s %8.3f us/particle-step\n", t.names()[k].c_str(), 1e6 * t.seconds()[k] / particleSteps);

@@ -1,8 +1,5 @@
 mlpgr_library(solvers
   SOURCES Application.cpp CaseSetup.cpp FunctionObject.cpp RunLoop.cpp RunStatistics.cpp
   DEPENDS mlpgr::casedir
-  PRIVATE_DEPENDS Boost::program_options)
+  PRIVATE_DEPENDS Boost::program_options mlpgr::openmp)
 target_compile_definitions(mlpgr_solvers PRIVATE MLPGR_VERSION="${PROJECT_VERSION}")
-if(MLPGR_OPENMP)
-  target_link_libraries(mlpgr_solvers PRIVATE OpenMP::OpenMP_CXX)
-endif()
