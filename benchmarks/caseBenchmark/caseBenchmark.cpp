@@ -75,11 +75,13 @@ int main(int argc, char** argv) {
   for (int s = 1; s <= steps; ++s) solver.solveStep(s * dt, dt);
   const double wall = wallClockSeconds() - start;
   const double particleSteps = static_cast<double>(steps) * static_cast<double>(solver.particleCount());
-  std::printf("caseBenchmark: %zu particles, %d steps, %s, %s basis, %d thread(s)\n", solver.particleCount(), steps,
-              solverWord.c_str(), basis.c_str(), threadCount());
+  std::printf("caseBenchmark: %zu particles, %d steps, %s, %s basis, %d thread(s)\n", solver.particleCount(),
+              steps, solverWord.c_str(), basis.c_str(), threadCount());
   const auto& t = solver.timing();
   for (std::size_t k = 0; k < t.names().size(); ++k)
-    std::printf("  %-14s %8.3f us/particle-step\n", t.names()[k].c_str(), 1e6 * t.seconds()[k] / particleSteps);
-  std::printf("  %-14s %8.3f us/particle-step  (%.3f s per step)\n", "total", 1e6 * wall / particleSteps, wall / steps);
+    std::printf("  %-14s %8.3f us/particle-step\n", t.names()[k].c_str(),
+                1e6 * t.seconds()[k] / particleSteps);
+  std::printf("  %-14s %8.3f us/particle-step  (%.3f s per step)\n", "total", 1e6 * wall / particleSteps,
+              wall / steps);
   return 0;
 }

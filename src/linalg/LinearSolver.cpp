@@ -44,14 +44,10 @@ void validate(const LinearSolverConfig& config) {
 std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverConfig& config) {
   validate(config);
   switch (config.kind) {
-    case SolverKind::UmfPack:
-      return detail::makeUmfPackSolver();
-    case SolverKind::Klu:
-      return detail::makeKluSolver();
-    case SolverKind::BiCgStab:
-      return detail::makeBiCgStabSolver(config);
-    case SolverKind::Gmres:
-      return detail::makeGmresSolver(config);
+    case SolverKind::UmfPack: return detail::makeUmfPackSolver();
+    case SolverKind::Klu: return detail::makeKluSolver();
+    case SolverKind::BiCgStab: return detail::makeBiCgStabSolver(config);
+    case SolverKind::Gmres: return detail::makeGmresSolver(config);
   }
   throw InputError("unknown linear solver kind");
 }

@@ -16,8 +16,8 @@ enum class SolverKind { UmfPack, Klu, BiCgStab, Gmres };
 
 struct LinearSolverConfig {
   SolverKind kind = SolverKind::UmfPack;
-  double tolerance = 1e-10;      ///< relative residual for Krylov solvers
-  int maxIterations = 1000;      ///< Krylov iterations
+  double tolerance = 1e-10;  ///< relative residual for Krylov solvers
+  int maxIterations = 1000;  ///< Krylov iterations
   double ilutDropTolerance = 1e-4;
   int ilutFillFactor = 10;
   int gmresRestart = 50;
@@ -25,8 +25,8 @@ struct LinearSolverConfig {
 
 /// Statistics of the last solve, logged every step.
 struct SolveStats {
-  int iterations = 0;            ///< 1 for direct solvers
-  double relativeResidual = 0.0; ///< |A x - b| / |b| (|b| = 0: absolute)
+  int iterations = 0;             ///< 1 for direct solvers
+  double relativeResidual = 0.0;  ///< |A x - b| / |b| (|b| = 0: absolute)
   bool converged = false;
 };
 

@@ -19,76 +19,102 @@ const char* updateSchemeName(UpdateScheme s) {
 
 const io::DictSchema& physicalPropertiesSchema() {
   static const io::DictSchema schema{
-      "physicalProperties", "constant/physicalProperties", "Fluid properties and gravity.",
+      "physicalProperties",
+      "constant/physicalProperties",
+      "Fluid properties and gravity.",
       {io::scalarKey("rho", "1000", "kg/m^3", "Fluid density", 0.0, 1e6, true),
-       io::scalarKey("nu", "0", "m^2/s", "Kinematic viscosity; 0 skips the viscous term (paper cases)", 0.0, 1.0),
+       io::scalarKey("nu", "0", "m^2/s", "Kinematic viscosity; 0 skips the viscous term (paper cases)", 0.0,
+                     1.0),
        io::vectorKey("g", "(0 -9.81)", "m/s^2", "Gravitational acceleration (x z)")}};
   return schema;
 }
 
 const io::DictSchema& freeSurfaceSchema() {
   static const io::DictSchema schema{
-      "mlpgrSchemes::freeSurface", "", "Free-surface identification (METHOD.md Sec. 7).",
+      "mlpgrSchemes::freeSurface",
+      "",
+      "Free-surface identification (METHOD.md Sec. 7).",
       {io::wordKey("identification", "everyStep", {"everyStep", "fixed"},
                    "Re-identify surface particles every step (breaking waves) or keep the initial set"),
        io::scalarKey("radius", "2.1", "dx", "Neighbourhood radius for the imbalance test", 1.0, 5.0),
-       io::scalarKey("sumThreshold", "0.23", "-", "|sum of unit vectors to neighbours| / count above which a "
-                     "particle is a surface candidate", 0.0, 1.0),
+       io::scalarKey("sumThreshold", "0.23", "-",
+                     "|sum of unit vectors to neighbours| / count above which a "
+                     "particle is a surface candidate",
+                     0.0, 1.0),
        io::scalarKey("scanRadius", "1.6", "dx", "Radius of the empty-cone confirmation scan", 0.5, 5.0),
-       io::scalarKey("coneHalfAngle", "45", "deg", "Half-angle of the empty cone around the outward direction",
-                     5.0, 89.0),
-       io::integerKey("minNeighbours", "7", "Particles with fewer neighbours within radius are always surface (droplets, spray)", 0,
+       io::scalarKey("coneHalfAngle", "45", "deg",
+                     "Half-angle of the empty cone around the outward direction", 5.0, 89.0),
+       io::integerKey("minNeighbours", "7",
+                      "Particles with fewer neighbours within radius are always surface (droplets, spray)", 0,
                       100)}};
   return schema;
 }
 
 const io::DictSchema& mlpgrSchemesSchema() {
   static const io::DictSchema schema{
-      "mlpgrSchemes", "system/mlpgrSchemes", "Discretisation of the IMLPG_R method.",
+      "mlpgrSchemes",
+      "system/mlpgrSchemes",
+      "Discretisation of the IMLPG_R method.",
       {io::wordKey("updateScheme", "IMLPG_R", {"PG", "MPG", "IMLPG_R"},
                    "Velocity and position update (paper Sec. 2.3)"),
-       io::wordKey("mlsBasis", "linear", {"linear", "quadratic"},
-                   "MLS basis of the pressure equation (quadratic: more accurate on a still cloud, unstable in "
-                   "violent flow)"),
+       io::wordKey(
+           "mlsBasis", "linear", {"linear", "quadratic"},
+           "MLS basis of the pressure equation (quadratic: more accurate on a still cloud, unstable in "
+           "violent flow)"),
        io::integerKey("circlePoints", "8", "Points K on the Rankine-source circle", 3, 64),
-       io::scalarKey("rankineRadius", "0.5", "dx", "Radius R_i of the Rankine-source circle", 0.05, 1.5, true),
+       io::scalarKey("rankineRadius", "0.5", "dx", "Radius R_i of the Rankine-source circle", 0.05, 1.5,
+                     true),
        io::scalarKey("mlsSupportLinear", "2.1", "dx", "MLS support radius with the linear basis", 1.2, 5.0),
-       io::scalarKey("mlsSupportQuadratic", "2.6", "dx", "MLS support radius with the quadratic basis", 1.5, 6.0),
-       io::scalarKey("gradientSupport", "2.1", "dx", "SFDI pressure-gradient support radius (Eqs. 15-16)", 1.2, 5.0),
-       io::scalarKey("interpolationSupport", "2.1", "dx", "IMLPG_R velocity interpolation support (Eqs. 21-23)",
+       io::scalarKey("mlsSupportQuadratic", "2.6", "dx", "MLS support radius with the quadratic basis", 1.5,
+                     6.0),
+       io::scalarKey("gradientSupport", "2.1", "dx", "SFDI pressure-gradient support radius (Eqs. 15-16)",
                      1.2, 5.0),
+       io::scalarKey("interpolationSupport", "2.1", "dx",
+                     "IMLPG_R velocity interpolation support (Eqs. 21-23)", 1.2, 5.0),
        io::scalarKey("interpolationAlpha", "2", "-", "alpha of the Gaussian weight (Eq. 21)", 0.1, 10.0),
-       io::scalarKey("densityWeight", "0", "-", "alpha of paper Eq. 9: share of the density-invariance source "
-                     "(particle compression) in the pressure equation (Ma & Zhou 2009: 0.1-0.2; the paper: 0)",
+       io::scalarKey(
+           "densityWeight", "0", "-",
+           "alpha of paper Eq. 9: share of the density-invariance source "
+           "(particle compression) in the pressure equation (Ma & Zhou 2009: 0.1-0.2; the paper: 0)",
+           0.0, 1.0),
+       io::scalarKey(
+           "wetRadius", "2", "dx",
+           "A boundary particle with a fluid particle this far in front of it "
+           "(along its normal, within 0.75 dx across) is wet (Neumann row); dry ones have p = 0 and stay "
+           "out of interpolations",
+           0.5, 4.0),
+       io::scalarKey("wallClearance", "0.5", "dx",
+                     "Fluid particles closer to a wall than this are put back "
+                     "(0: off)",
                      0.0, 1.0),
-       io::scalarKey("wetRadius", "2", "dx", "A boundary particle with a fluid particle this far in front of it "
-                     "(along its normal, within 0.75 dx across) is wet (Neumann row); dry ones have p = 0 and stay "
-                     "out of interpolations", 0.5, 4.0),
-       io::scalarKey("wallClearance", "0.5", "dx", "Fluid particles closer to a wall than this are put back "
-                     "(0: off)", 0.0, 1.0),
-       io::scalarKey("domainMargin", "10", "dx", "A particle this far outside the walls' bounding box stops the run",
-                     1.0, 1e6),
-       io::typedKey("freeSurface", KeyType::Dict, "{}", "", "Free-surface identification", "mlpgrSchemes::freeSurface")}};
+       io::scalarKey("domainMargin", "10", "dx",
+                     "A particle this far outside the walls' bounding box stops the run", 1.0, 1e6),
+       io::typedKey("freeSurface", KeyType::Dict, "{}", "", "Free-surface identification",
+                    "mlpgrSchemes::freeSurface")}};
   return schema;
 }
 
 const io::DictSchema& mlpgrSolutionSchema() {
   static const io::DictSchema schema{
-      "mlpgrSolution", "system/mlpgrSolution", "Linear solver of the pressure equation (paper Eq. 14).",
+      "mlpgrSolution",
+      "system/mlpgrSolution",
+      "Linear solver of the pressure equation (paper Eq. 14).",
       {io::wordKey("pressureSolver", "UMFPACK", linalg::solverKindWords(), "Sparse solver of A P = B"),
        io::scalarKey("tolerance", "1e-10", "-", "Relative residual of the Krylov solvers", 0.0, 1.0, true),
        io::integerKey("maxIterations", "1000", "Krylov iteration limit", 1, 1000000),
-       io::scalarKey("ilutDropTolerance", "1e-4", "-", "ILUT drop tolerance (Krylov preconditioner)", 0.0, 1.0),
+       io::scalarKey("ilutDropTolerance", "1e-4", "-", "ILUT drop tolerance (Krylov preconditioner)", 0.0,
+                     1.0),
        io::integerKey("ilutFillFactor", "10", "ILUT fill factor", 1, 1000),
        io::integerKey("gmresRestart", "50", "GMRES restart length", 1, 10000),
-       io::scalarKey("maxRelativeResidual", "1e-6", "-", "A pressure solve with a larger residual stops the run",
-                     0.0, 1.0, true)}};
+       io::scalarKey("maxRelativeResidual", "1e-6", "-",
+                     "A pressure solve with a larger residual stops the run", 0.0, 1.0, true)}};
   return schema;
 }
 
 namespace {
 
-std::shared_ptr<io::Dictionary> loadOptional(const std::filesystem::path& file, io::Diagnostics& diagnostics) {
+std::shared_ptr<io::Dictionary> loadOptional(const std::filesystem::path& file,
+                                             io::Diagnostics& diagnostics) {
   if (!std::filesystem::exists(file)) return std::make_shared<io::Dictionary>(file.filename().string());
   try {
     return std::make_shared<io::Dictionary>(io::Dictionary::fromFile(file));
@@ -141,7 +167,8 @@ SchemeSettings readSchemes(const io::Dictionary& dict, io::Diagnostics& diagnost
   append(settings, r, "mlpgrSchemes/");
   const io::Dictionary empty("freeSurface");
   io::DictReader f(fs ? *fs : empty, freeSurfaceSchema(), diagnostics);
-  s.surface = f.word("identification") == "fixed" ? SurfaceIdentification::Fixed : SurfaceIdentification::EveryStep;
+  s.surface =
+      f.word("identification") == "fixed" ? SurfaceIdentification::Fixed : SurfaceIdentification::EveryStep;
   s.freeSurface.radius = f.scalar("radius");
   s.freeSurface.sumThreshold = f.scalar("sumThreshold");
   s.freeSurface.scanRadius = f.scalar("scanRadius");

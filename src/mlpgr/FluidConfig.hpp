@@ -14,24 +14,24 @@ enum class UpdateScheme { PG, MPG, IMLPG_R };  ///< paper Sec. 2.3
 enum class SurfaceIdentification { EveryStep, Fixed };
 
 struct PhysicalProperties {
-  double rho = 1000.0;        ///< density [kg/m^3]
-  double nu = 0.0;            ///< kinematic viscosity [m^2/s]; 0 skips the viscous term
-  Vec2 g{0.0, -9.81};         ///< gravitational acceleration [m/s^2]
+  double rho = 1000.0;  ///< density [kg/m^3]
+  double nu = 0.0;      ///< kinematic viscosity [m^2/s]; 0 skips the viscous term
+  Vec2 g{0.0, -9.81};   ///< gravitational acceleration [m/s^2]
 };
 
 struct SchemeSettings {
   UpdateScheme update = UpdateScheme::IMLPG_R;
   MlsBasis basis = MlsBasis::Linear;  ///< linear: stable in the dam break, where quadratic is not
-  int circlePoints = 8;            ///< K points on the Rankine-source circle
-  double rankineRadius = 0.5;      ///< R_i / dx
-  double mlsSupport = 2.1;         ///< MLS support radius r_w / dx for the basis in use
-  double gradientSupport = 2.1;    ///< SFDI support radius / dx
+  int circlePoints = 8;               ///< K points on the Rankine-source circle
+  double rankineRadius = 0.5;         ///< R_i / dx
+  double mlsSupport = 2.1;            ///< MLS support radius r_w / dx for the basis in use
+  double gradientSupport = 2.1;       ///< SFDI support radius / dx
   double interpolationSupport = 2.1;  ///< IMLPG_R velocity interpolation support / dx (Eq. 21)
   double interpolationAlpha = 2.0;    ///< alpha of the Gaussian weight, Eq. 21
-  double densityWeight = 0.0;      ///< alpha of Eq. 9 (density-invariance share of the source)
-  double wetRadius = 2.0;          ///< a boundary particle with fluid this far in front (/ dx) is wet
-  double wallClearance = 0.5;      ///< fluid particles are kept this far (/ dx) on the fluid side of walls
-  double domainMargin = 10.0;      ///< particles farther than this (/ dx) outside the walls' box: error
+  double densityWeight = 0.0;         ///< alpha of Eq. 9 (density-invariance share of the source)
+  double wetRadius = 2.0;             ///< a boundary particle with fluid this far in front (/ dx) is wet
+  double wallClearance = 0.5;         ///< fluid particles are kept this far (/ dx) on the fluid side of walls
+  double domainMargin = 10.0;         ///< particles farther than this (/ dx) outside the walls' box: error
   SurfaceIdentification surface = SurfaceIdentification::EveryStep;
   particles::FreeSurfaceConfig freeSurface;
 };

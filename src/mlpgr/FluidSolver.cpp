@@ -41,8 +41,9 @@ void FluidSolver::read(const solvers::CaseContext& context, io::Diagnostics& dia
   config_ = readFluidConfig(context.caseDir, diagnostics, settings_, dictionaries_);
   const auto file = context.caseDir / context.startTimeName / "particles.vtp";
   if (!std::filesystem::exists(file)) {
-    diagnostics.error({file.string(), 0}, file.string() +
-                                              ": particle file not found; run seedParticles first to create 0/particles.vtp");
+    diagnostics.error(
+        {file.string(), 0},
+        file.string() + ": particle file not found; run seedParticles first to create 0/particles.vtp");
     return;
   }
   particles::ParticleFileHeader header;
@@ -167,7 +168,8 @@ void FluidSolver::predict(double dt) {
     }
   }
   for (std::size_t i = 0; i < n; ++i)
-    if (set_.kind[i] == Kind::Dummy && set_.parent[i] >= 0) uStar_[i] = uStar_[static_cast<std::size_t>(set_.parent[i])];
+    if (set_.kind[i] == Kind::Dummy && set_.parent[i] >= 0)
+      uStar_[i] = uStar_[static_cast<std::size_t>(set_.parent[i])];
 }
 
 double FluidSolver::numberDensity(std::size_t i, const std::vector<Vec2>& positions) const {
@@ -186,7 +188,8 @@ void FluidSolver::computeCompression() {
   if (referenceDensity_ <= 0.0) {
     // n0: the largest number density of the fluid at the first step (the interior of the lattice).
     for (std::size_t i = 0; i < n; ++i)
-      if (set_.kind[i] == Kind::Inner) referenceDensity_ = std::max(referenceDensity_, numberDensity(i, predicted_));
+      if (set_.kind[i] == Kind::Inner)
+        referenceDensity_ = std::max(referenceDensity_, numberDensity(i, predicted_));
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
@@ -239,11 +242,12 @@ void FluidSolver::correct(double dt) {
     // A surface particle's gradient comes from the particles below it only: with its surface
     // neighbours (p = 0 at other heights) in the stencil, a particle pushed below its neighbours
     // would lose its support and sink further (a zig-zag surface instability).
-    const bool ok = k == Kind::FreeSurface
-                        ? sfdi.gradient(predicted_[i], 0.0, neighbours_.begin(i), neighbours_.end(i), predicted_,
-                                        set_.pressure, activeBelowSurface, grad, &gradMpg)
-                        : sfdi.gradient(predicted_[i], set_.pressure[i], neighbours_.begin(i), neighbours_.end(i),
-                                        predicted_, set_.pressure, activeOnly, grad, &gradMpg);
+    const bool ok =
+        k == Kind::FreeSurface
+            ? sfdi.gradient(predicted_[i], 0.0, neighbours_.begin(i), neighbours_.end(i), predicted_,
+                            set_.pressure, activeBelowSurface, grad, &gradMpg)
+            : sfdi.gradient(predicted_[i], set_.pressure[i], neighbours_.begin(i), neighbours_.end(i),
+                            predicted_, set_.pressure, activeOnly, grad, &gradMpg);
     if (!ok) ++degenerate;
     if (particles::isBoundary(k)) {
       // Data for the IMLPG_R interpolation only; the stored velocity is reset by slipVelocities().
@@ -272,12 +276,14 @@ void FluidSolver::interpolateVelocities() {
     const VelocityInterpolation interpolation(config_.schemes.interpolationSupport * dx_,
                                               config_.schemes.interpolationAlpha);
     const std::uint8_t* active = active_.data();
-    const auto activeNotDummy = [this, active](std::size_t j) { return set_.kind[j] != Kind::Dummy && active[j] != 0; };
+    const auto activeNotDummy = [this, active](std::size_t j) {
+      return set_.kind[j] != Kind::Dummy && active[j] != 0;
+    };
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       if (set_.kind[i] != Kind::Inner) continue;
-      set_.velocity[i] = interpolation.interpolate(movePosition_[i], i, neighbours_.begin(i), neighbours_.end(i),
-                                                   dataSite_, uNew_, activeNotDummy);
+      set_.velocity[i] = interpolation.interpolate(movePosition_[i], i, neighbours_.begin(i),
+                                                   neighbours_.end(i), dataSite_, uNew_, activeNotDummy);
     }
   }
 #pragma omp parallel for schedule(static)
@@ -355,9 +361,9 @@ void FluidSolver::checkState(double time) const {
     const Vec2& u = set_.velocity[i];
     if (!std::isfinite(r.x()) || !std::isfinite(r.y()) || !std::isfinite(u.x()) || !std::isfinite(u.y()) ||
         !std::isfinite(set_.pressure[i]))
-      throw NumericalError("non-finite value at step " + std::to_string(step_) + " (t = " + std::to_string(time) +
-                           " s): " + particleLabel(set_, i) + ", U = " + formatVec(u) +
-                           ", p = " + std::to_string(set_.pressure[i]));
+      throw NumericalError("non-finite value at step " + std::to_string(step_) +
+                           " (t = " + std::to_string(time) + " s): " + particleLabel(set_, i) +
+                           ", U = " + formatVec(u) + ", p = " + std::to_string(set_.pressure[i]));
     if (r.x() < domainMin_.x() || r.y() < domainMin_.y() || r.x() > domainMax_.x() || r.y() > domainMax_.y())
       throw NumericalError("particle left the domain " + formatVec(domainMin_) + "-" + formatVec(domainMax_) +
                            " at step " + std::to_string(step_) + " (t = " + std::to_string(time) +
@@ -369,7 +375,8 @@ void FluidSolver::solveStep(double time, double dt) {
   if (!(dt > 0.0)) throw NumericalError("time step must be positive, got " + std::to_string(dt));
   const double ratio = dx_ / dt;
   if (!warnedSpacingRatio_ && (ratio < 4.0 || ratio > 7.0)) {
-    Log::warning("dx/dt = " + std::to_string(ratio) + " m/s is outside 4-7 m/s, the range the paper found to "
+    Log::warning("dx/dt = " + std::to_string(ratio) +
+                 " m/s is outside 4-7 m/s, the range the paper found to "
                  "converge for its waves (METHOD.md Sec. 10)");
     warnedSpacingRatio_ = true;
   }
@@ -391,7 +398,8 @@ void FluidSolver::solveStep(double time, double dt) {
   stats_.assembly = equation_->stats();
   stats_.maxSpeed = 0.0;
   for (std::size_t i = 0; i < set_.size(); ++i)
-    if (particles::isFluid(set_.kind[i])) stats_.maxSpeed = std::max(stats_.maxSpeed, set_.velocity[i].norm());
+    if (particles::isFluid(set_.kind[i]))
+      stats_.maxSpeed = std::max(stats_.maxSpeed, set_.velocity[i].norm());
   checkState(time + dt);
 }
 

@@ -38,7 +38,8 @@ class FluidSolver : public solvers::SolverModule {
   double maxDeltaT(double maxCo) const override;
   double courantNumber(double dt) const override;
   void solveStep(double time, double dt) override;
-  std::vector<std::string> write(const std::filesystem::path& dir, double time, io::vtk::Format format) const override;
+  std::vector<std::string> write(const std::filesystem::path& dir, double time,
+                                 io::vtk::Format format) const override;
   void writeState(io::Dictionary& state) const override;
   std::vector<std::string> stepReport() const override;
   std::size_t particleCount() const override { return set_.size(); }
@@ -84,7 +85,8 @@ class FluidSolver : public solvers::SolverModule {
   std::unique_ptr<linalg::LinearSolver> linearSolver_;
 
   // Work arrays reused every step.
-  std::vector<Vec2> startPosition_, predicted_, uStar_, boundaryVelocity_, laplacianU_, dataSite_, uNew_, movePosition_;
+  std::vector<Vec2> startPosition_, predicted_, uStar_, boundaryVelocity_, laplacianU_, dataSite_, uNew_,
+      movePosition_;
   std::vector<std::uint8_t> active_;
   std::vector<double> compression_;  ///< max(0, n*/n0 - 1) per particle (densityWeight > 0)
   double referenceDensity_ = 0.0;    ///< n0: particle number density of the initial interior
@@ -92,7 +94,8 @@ class FluidSolver : public solvers::SolverModule {
 
   FluidStepStats stats_;
   TimingBreakdown timing_;
-  int tNeighbours_ = 0, tSurface_ = 0, tAssembly_ = 0, tFactorisation_ = 0, tSolve_ = 0, tGradient_ = 0, tUpdate_ = 0;
+  int tNeighbours_ = 0, tSurface_ = 0, tAssembly_ = 0, tFactorisation_ = 0, tSolve_ = 0, tGradient_ = 0,
+      tUpdate_ = 0;
 };
 
 /// Factory used by mlpgrFsiFoam.

@@ -84,8 +84,8 @@ void MlsShapeFunctions::evaluate(const Vec2& x, double rw, const std::int32_t* c
   shepard(x, rw, positions, gradients, out);
 }
 
-bool MlsShapeFunctions::fit(int order, const Vec2& x, double rw, const std::vector<Vec2>& positions, bool gradients,
-                            MlsResult& out) const {
+bool MlsShapeFunctions::fit(int order, const Vec2& x, double rw, const std::vector<Vec2>& positions,
+                            bool gradients, MlsResult& out) const {
   const int terms = termCount(order);
   const std::size_t n = out.nodes.size();
   if (n < static_cast<std::size_t>(terms)) return false;

@@ -17,23 +17,24 @@ enum class MlsOrder { None = -1, Shepard = 0, Linear = 1, Quadratic = 2 };
 
 /// Reusable workspace: candidates in, shape functions out (no allocation after warm-up).
 struct MlsResult {
-  std::vector<std::int32_t> nodes;  ///< node indices with non-zero weight
-  std::vector<std::int32_t> local;  ///< position of each node in the candidate range
-  std::vector<double> phi;          ///< Phi_j(x)
-  std::vector<double> dphiX, dphiZ; ///< dPhi_j/dx, dPhi_j/dz (only when gradients are asked for)
+  std::vector<std::int32_t> nodes;   ///< node indices with non-zero weight
+  std::vector<std::int32_t> local;   ///< position of each node in the candidate range
+  std::vector<double> phi;           ///< Phi_j(x)
+  std::vector<double> dphiX, dphiZ;  ///< dPhi_j/dx, dPhi_j/dz (only when gradients are asked for)
   MlsOrder order = MlsOrder::None;
 };
 
 class MlsShapeFunctions {
  public:
-  MlsShapeFunctions(MlsBasis basis, double conditionLimit = 1e-8) : basis_(basis), rcondLimit_(conditionLimit) {}
+  MlsShapeFunctions(MlsBasis basis, double conditionLimit = 1e-8)
+      : basis_(basis), rcondLimit_(conditionLimit) {}
 
   /// Shape functions at `x` from the candidate nodes `candidates` (positions `positions`) within
   /// support radius `rw`. With `gradients`, also the diffuse derivatives.
   /// `active` (optional, per node): nodes with active[j] == 0 are skipped.
-  void evaluate(const Vec2& x, double rw, const std::int32_t* candidatesBegin, const std::int32_t* candidatesEnd,
-                const std::vector<Vec2>& positions, bool gradients, MlsResult& out,
-                const std::uint8_t* active = nullptr) const;
+  void evaluate(const Vec2& x, double rw, const std::int32_t* candidatesBegin,
+                const std::int32_t* candidatesEnd, const std::vector<Vec2>& positions, bool gradients,
+                MlsResult& out, const std::uint8_t* active = nullptr) const;
 
   MlsBasis basis() const { return basis_; }
 

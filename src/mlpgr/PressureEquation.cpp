@@ -61,9 +61,9 @@ void PressureEquation::classifyRows(const particles::ParticleSet& set, const std
       rowType_[i] = RowType::Dirichlet;
 }
 
-void PressureEquation::innerRow(std::size_t i, const std::vector<Vec2>& positions, const std::vector<Vec2>& uStar,
-                                const particles::NeighbourList& neighbours, double dx, double dt,
-                                const std::uint8_t* active, RowWork& w) const {
+void PressureEquation::innerRow(std::size_t i, const std::vector<Vec2>& positions,
+                                const std::vector<Vec2>& uStar, const particles::NeighbourList& neighbours,
+                                double dx, double dt, const std::uint8_t* active, RowWork& w) const {
   const std::int32_t* cb = neighbours.begin(i);
   const std::int32_t* ce = neighbours.end(i);
   const double rw = settings_.mlsSupport * dx;
@@ -73,7 +73,8 @@ void PressureEquation::innerRow(std::size_t i, const std::vector<Vec2>& position
   w.rhs = 0.0;
   mls_.evaluate(positions[i], rw, cb, ce, positions, false, w.mls, active);
   w.count(w.mls, settings_.basis);
-  for (std::size_t k = 0; k < w.mls.nodes.size(); ++k) w.coef[static_cast<std::size_t>(w.mls.local[k])] -= w.mls.phi[k];
+  for (std::size_t k = 0; k < w.mls.nodes.size(); ++k)
+    w.coef[static_cast<std::size_t>(w.mls.local[k])] -= w.mls.phi[k];
   double flux = 0.0;
   for (int k = 0; k < K; ++k) {
     const double theta = 2.0 * pi * k / K;
@@ -92,8 +93,9 @@ void PressureEquation::innerRow(std::size_t i, const std::vector<Vec2>& position
   w.rhs = 2.0 * settings_.rho / (R * K * dt) * flux;
 }
 
-void PressureEquation::neumannRow(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
-                                  const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
+void PressureEquation::neumannRow(std::size_t i, const particles::ParticleSet& set,
+                                  const std::vector<Vec2>& positions, const std::vector<Vec2>& uStar,
+                                  const std::vector<Vec2>& boundaryVelocity,
                                   const particles::NeighbourList& neighbours, double dx, double dt,
                                   RowWork& w) const {
   const std::int32_t* cb = neighbours.begin(i);
@@ -109,15 +111,17 @@ void PressureEquation::neumannRow(std::size_t i, const particles::ParticleSet& s
 
 void PressureEquation::assemble(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                                 const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
-                                const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active,
-                                double dx, double dt, const std::vector<double>* compression) {
+                                const particles::NeighbourList& neighbours,
+                                const std::vector<std::uint8_t>& active, double dx, double dt,
+                                const std::vector<double>* compression) {
   const double alpha = compression ? settings_.densityWeight : 0.0;
   const std::size_t n = set.size();
   active_ = active.data();
   classifyRows(set, positions, neighbours, dx);
   rowStart_.resize(n + 1);
   rowStart_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) rowStart_[i + 1] = rowStart_[i] + static_cast<std::int64_t>(neighbours.count(i)) + 1;
+  for (std::size_t i = 0; i < n; ++i)
+    rowStart_[i + 1] = rowStart_[i] + static_cast<std::int64_t>(neighbours.count(i)) + 1;
   cols_.resize(static_cast<std::size_t>(rowStart_[n]));
   vals_.resize(cols_.size());
   rowCount_.resize(n);
@@ -136,7 +140,8 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
       if (type == RowType::Inner || type == RowType::Neumann) {
         if (type == RowType::Inner) {
           innerRow(i, positions, uStar, neighbours, dx, dt, active_, w);
-          if (alpha > 0.0) w.rhs = (1.0 - alpha) * w.rhs - alpha * settings_.rho * (*compression)[i] / (dt * dt);
+          if (alpha > 0.0)
+            w.rhs = (1.0 - alpha) * w.rhs - alpha * settings_.rho * (*compression)[i] / (dt * dt);
         } else
           neumannRow(i, set, positions, uStar, boundaryVelocity, neighbours, dx, dt, w);
         const std::int32_t* cb = neighbours.begin(i);
@@ -153,7 +158,8 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
         val[count++] = 1.0;
         col[count] = static_cast<std::int32_t>(p);
         val[count++] = -1.0;
-        rhs = (positions[i] - positions[p]).dot(np) * settings_.rho / dt * np.dot(uStar[p] - boundaryVelocity[p]);
+        rhs = (positions[i] - positions[p]).dot(np) * settings_.rho / dt *
+              np.dot(uStar[p] - boundaryVelocity[p]);
       }
       if (count == 0) {  // Dirichlet p = 0, or a row whose support was empty
         col[count] = static_cast<std::int32_t>(i);
@@ -196,14 +202,14 @@ void PressureEquation::buildMatrix(std::size_t n) {
   }
   outer_[n] = static_cast<int>(out);
   const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> rows(
-      static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(out), outer_.data(),
-      cols_.data(), vals_.data());
+      static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(out),
+      outer_.data(), cols_.data(), vals_.data());
   matrix_ = rows;
 }
 
 void PressureEquation::laplacian(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
-                                 const std::vector<Vec2>& field, const particles::NeighbourList& neighbours, double dx,
-                                 std::vector<Vec2>& out) const {
+                                 const std::vector<Vec2>& field, const particles::NeighbourList& neighbours,
+                                 double dx, std::vector<Vec2>& out) const {
   const std::size_t n = set.size();
   out.assign(n, Vec2::Zero());
 #pragma omp parallel
@@ -215,7 +221,8 @@ void PressureEquation::laplacian(const particles::ParticleSet& set, const std::v
       innerRow(i, positions, field, neighbours, dx, 1.0, nullptr, w);
       const std::int32_t* cb = neighbours.begin(i);
       Vec2 lap = Vec2::Zero();
-      for (std::size_t m = 0; m < w.coef.size(); ++m) lap += w.coef[m] * field[static_cast<std::size_t>(cb[m])];
+      for (std::size_t m = 0; m < w.coef.size(); ++m)
+        lap += w.coef[m] * field[static_cast<std::size_t>(cb[m])];
       out[i] = lap;
     }
   }

@@ -54,8 +54,8 @@ class PressureEquation {
   /// particles get p = 0 and stay out of every interpolation.
   void assemble(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                 const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
-                const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active, double dx,
-                double dt, const std::vector<double>* compression = nullptr);
+                const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active,
+                double dx, double dt, const std::vector<double>* compression = nullptr);
 
   /// The discrete Laplacian (rows of inner particles without the rho/dt source) applied to a
   /// vector field, for the viscous term: lap u at inner fluid particles, zero elsewhere.

@@ -34,8 +34,8 @@ class SfdiGradient {
   /// (both gradients then zero). `include(j)` filters the neighbours.
   template <class Include>
   bool gradient(const Vec2& xi, double fi, const std::int32_t* begin, const std::int32_t* end,
-                const std::vector<Vec2>& positions, const std::vector<double>& f, Include&& include, Vec2& plain,
-                Vec2* mpg) const;
+                const std::vector<Vec2>& positions, const std::vector<double>& f, Include&& include,
+                Vec2& plain, Vec2* mpg) const;
 
   /// Gradient (rows: d/dx, d/dz) of a vector field at point xi with value ui.
   template <class Include>

@@ -27,8 +27,8 @@ inline bool sfdiSolve(double n1, double n2, double a12raw, double c1raw, double 
 
 template <class Include>
 bool SfdiGradient::gradient(const Vec2& xi, double fi, const std::int32_t* begin, const std::int32_t* end,
-                            const std::vector<Vec2>& positions, const std::vector<double>& f, Include&& include,
-                            Vec2& plain, Vec2* mpg) const {
+                            const std::vector<Vec2>& positions, const std::vector<double>& f,
+                            Include&& include, Vec2& plain, Vec2* mpg) const {
   const double r2max = radius_ * radius_;
   double n1 = 0.0, n2 = 0.0, a12 = 0.0, c1 = 0.0, c2 = 0.0, s1 = 0.0, s2 = 0.0;
   double fmin = fi;
@@ -61,8 +61,9 @@ bool SfdiGradient::gradient(const Vec2& xi, double fi, const std::int32_t* begin
 }
 
 template <class Include>
-bool SfdiGradient::vectorGradient(const Vec2& xi, const Vec2& ui, const std::int32_t* begin, const std::int32_t* end,
-                                  const std::vector<Vec2>& positions, const std::vector<Vec2>& u, Include&& include,
+bool SfdiGradient::vectorGradient(const Vec2& xi, const Vec2& ui, const std::int32_t* begin,
+                                  const std::int32_t* end, const std::vector<Vec2>& positions,
+                                  const std::vector<Vec2>& u, Include&& include,
                                   Eigen::Matrix2d& grad) const {
   const double r2max = radius_ * radius_;
   double n1 = 0.0, n2 = 0.0, a12 = 0.0;

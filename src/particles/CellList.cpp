@@ -27,7 +27,8 @@ void CellList::build(const std::vector<Vec2>& points, double cellSize) {
   nx_ = static_cast<int>((xmax - xmin) / cellSize) + 1;
   nz_ = static_cast<int>((zmax - zmin) / cellSize) + 1;
   const double cells = static_cast<double>(nx_) * static_cast<double>(nz_);
-  if (cells > 4.0e8) throw NumericalError("cell list: particles spread over too many cells (domain blew up?)");
+  if (cells > 4.0e8)
+    throw NumericalError("cell list: particles spread over too many cells (domain blew up?)");
   const std::size_t ncell = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_);
   cellStart_.assign(ncell + 1, 0);
   cellOfPoint_.resize(points.size());

@@ -18,14 +18,17 @@ void markActive(const ParticleSet& set, const std::vector<Vec2>& positions, cons
     return along > -0.5 * dx && along <= reach && across <= halfWidth;
   };
   const double wet2 = std::pow(1.25 * dx, 2);
-  const auto near = [&](std::size_t i, std::size_t j) { return (positions[j] - positions[i]).squaredNorm() < wet2; };
+  const auto near = [&](std::size_t i, std::size_t j) {
+    return (positions[j] - positions[i]).squaredNorm() < wet2;
+  };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (isFluid(set.kind[i])) {
       active[i] = 1;
     } else if (isBoundary(set.kind[i])) {
       for (const std::int32_t* j = neighbours.begin(i); j != neighbours.end(i) && !active[i]; ++j)
-        active[i] = isFluid(set.kind[static_cast<std::size_t>(*j)]) && inFront(i, static_cast<std::size_t>(*j));
+        active[i] =
+            isFluid(set.kind[static_cast<std::size_t>(*j)]) && inFront(i, static_cast<std::size_t>(*j));
     }
   }
   // A dry boundary particle between two wet ones is a corner under water: wet too.
@@ -41,11 +44,13 @@ void markActive(const ParticleSet& set, const std::vector<Vec2>& positions, cons
   }
   for (std::size_t i : corners) active[i] = 1;
   for (std::size_t i = 0; i < n; ++i)
-    if (set.kind[i] == Kind::Dummy && set.parent[i] >= 0) active[i] = active[static_cast<std::size_t>(set.parent[i])];
+    if (set.kind[i] == Kind::Dummy && set.parent[i] >= 0)
+      active[i] = active[static_cast<std::size_t>(set.parent[i])];
 }
 
 bool FreeSurfaceDetector::isSurface(std::size_t i, const std::vector<Vec2>& positions,
-                                    const NeighbourList& neighbours, double dx, const std::uint8_t* active) const {
+                                    const NeighbourList& neighbours, double dx,
+                                    const std::uint8_t* active) const {
   const double r2 = config_.radius * config_.radius * dx * dx;
   const Vec2& ri = positions[i];
   Vec2 sum = Vec2::Zero();

@@ -21,8 +21,9 @@ struct FreeSurfaceConfig {
 
 /// Marks which particles take part in the pressure field: fluid particles, wet boundary particles
 /// (a fluid particle in front of it: within wetRadius * dx along the inward normal and 0.75 dx
-/// across it; or a boundary particle between two wet ones, as in a corner under water) and dummy particles of wet parents. Dry boundary particles (above the water,
-/// ahead of a front) are left out of surface detection and of every interpolation; their p is 0.
+/// across it; or a boundary particle between two wet ones, as in a corner under water) and dummy particles of
+/// wet parents. Dry boundary particles (above the water, ahead of a front) are left out of surface detection
+/// and of every interpolation; their p is 0.
 void markActive(const ParticleSet& set, const std::vector<Vec2>& positions, const NeighbourList& neighbours,
                 double dx, double wetRadius, std::vector<std::uint8_t>& active);
 
@@ -38,8 +39,8 @@ class FreeSurfaceDetector {
   const FreeSurfaceConfig& config() const { return config_; }
 
  private:
-  bool isSurface(std::size_t i, const std::vector<Vec2>& positions, const NeighbourList& neighbours, double dx,
-                 const std::uint8_t* active) const;
+  bool isSurface(std::size_t i, const std::vector<Vec2>& positions, const NeighbourList& neighbours,
+                 double dx, const std::uint8_t* active) const;
   FreeSurfaceConfig config_;
 };
 

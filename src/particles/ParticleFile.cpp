@@ -31,8 +31,8 @@ Kind kindFromName(const std::string& name, const std::string& source) {
 }
 
 template <class T>
-const std::vector<T>& requireField(const std::map<std::string, std::vector<T>>& fields, const std::string& name,
-                                   std::size_t n, const std::string& source) {
+const std::vector<T>& requireField(const std::map<std::string, std::vector<T>>& fields,
+                                   const std::string& name, std::size_t n, const std::string& source) {
   auto it = fields.find(name);
   if (it == fields.end()) throw IoError(source + ": particle field '" + name + "' is missing");
   if (it->second.size() != n)
@@ -64,7 +64,8 @@ io::vtk::PolyData toPolyData(const ParticleSet& set, const ParticleFileHeader& h
   return data;
 }
 
-ParticleSet fromPolyData(const io::vtk::PolyData& data, ParticleFileHeader& header, const std::string& source) {
+ParticleSet fromPolyData(const io::vtk::PolyData& data, ParticleFileHeader& header,
+                         const std::string& source) {
   ParticleSet set;
   const std::size_t n = data.points.size();
   set.position = data.points;
@@ -75,7 +76,8 @@ ParticleSet fromPolyData(const io::vtk::PolyData& data, ParticleFileHeader& head
   set.kind.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] < 0 || kind[i] > static_cast<std::int64_t>(Kind::Structure))
-      throw IoError(source + ": particle " + std::to_string(i) + " has invalid kind " + std::to_string(kind[i]));
+      throw IoError(source + ": particle " + std::to_string(i) + " has invalid kind " +
+                    std::to_string(kind[i]));
     set.kind[i] = static_cast<Kind>(kind[i]);
   }
   set.id = requireField(data.integers, "id", n, source);
@@ -84,7 +86,8 @@ ParticleSet fromPolyData(const io::vtk::PolyData& data, ParticleFileHeader& head
   set.parent = requireField(data.integers, "parent", n, source);
   auto fd = [&](const char* key) {
     auto it = data.fieldData.find(key);
-    if (it == data.fieldData.end()) throw IoError(source + ": field data '" + std::string(key) + "' is missing");
+    if (it == data.fieldData.end())
+      throw IoError(source + ": field data '" + std::string(key) + "' is missing");
     return it->second;
   };
   header.time = fd("time");
@@ -96,16 +99,17 @@ ParticleSet fromPolyData(const io::vtk::PolyData& data, ParticleFileHeader& head
   const auto names = splitWords(str("patchNames"));
   const auto kinds = splitWords(str("patchKinds"));
   if (names.size() != kinds.size()) throw IoError(source + ": patchNames and patchKinds differ in length");
-  for (std::size_t p = 0; p < names.size(); ++p) set.patches.push_back({names[p], kindFromName(kinds[p], source)});
+  for (std::size_t p = 0; p < names.size(); ++p)
+    set.patches.push_back({names[p], kindFromName(kinds[p], source)});
   for (std::size_t i = 0; i < n; ++i)
     if (set.patch[i] >= static_cast<std::int32_t>(set.patches.size()))
-      throw IoError(source + ": particle " + std::to_string(i) + " refers to patch " + std::to_string(set.patch[i]) +
-                    " of " + std::to_string(set.patches.size()));
+      throw IoError(source + ": particle " + std::to_string(i) + " refers to patch " +
+                    std::to_string(set.patch[i]) + " of " + std::to_string(set.patches.size()));
   return set;
 }
 
-void writeParticleFile(const std::filesystem::path& file, const ParticleSet& set, const ParticleFileHeader& header,
-                       io::vtk::Format format) {
+void writeParticleFile(const std::filesystem::path& file, const ParticleSet& set,
+                       const ParticleFileHeader& header, io::vtk::Format format) {
   io::vtk::writeVtp(file, toPolyData(set, header), format);
 }
 

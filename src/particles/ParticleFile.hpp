@@ -15,10 +15,11 @@ struct ParticleFileHeader {
 };
 
 io::vtk::PolyData toPolyData(const ParticleSet& set, const ParticleFileHeader& header);
-ParticleSet fromPolyData(const io::vtk::PolyData& data, ParticleFileHeader& header, const std::string& source);
+ParticleSet fromPolyData(const io::vtk::PolyData& data, ParticleFileHeader& header,
+                         const std::string& source);
 
-void writeParticleFile(const std::filesystem::path& file, const ParticleSet& set, const ParticleFileHeader& header,
-                       io::vtk::Format format = io::vtk::Format::Binary);
+void writeParticleFile(const std::filesystem::path& file, const ParticleSet& set,
+                       const ParticleFileHeader& header, io::vtk::Format format = io::vtk::Format::Binary);
 /// Throws IoError naming the file when it is missing, unreadable or lacks a field.
 ParticleSet readParticleFile(const std::filesystem::path& file, ParticleFileHeader& header);
 

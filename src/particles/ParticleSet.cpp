@@ -57,7 +57,9 @@ int ParticleSet::findPatch(const std::string& name) const {
   return -1;
 }
 
-std::size_t ParticleSet::count(Kind k) const { return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k)); }
+std::size_t ParticleSet::count(Kind k) const {
+  return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
+}
 
 std::size_t ParticleSet::fluidCount() const {
   return static_cast<std::size_t>(std::count_if(kind.begin(), kind.end(), [](Kind k) { return isFluid(k); }));

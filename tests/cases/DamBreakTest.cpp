@@ -44,7 +44,8 @@ TEST(DamBreakCase, SurgeFrontFollowsMartinMoyce) {
     const auto set = testsupport::CaseRunner::read(td);
     double front = 0.0;
     for (std::size_t i = 0; i < set.size(); ++i)
-      if (particles::isFluid(set.kind[i]) && set.position[i].y() < 0.2 * a) front = std::max(front, set.position[i].x());
+      if (particles::isFluid(set.kind[i]) && set.position[i].y() < 0.2 * a)
+        front = std::max(front, set.position[i].x());
     T.push_back(td.time * timeScale);
     Z.push_back(front / a);
   }
@@ -61,6 +62,7 @@ TEST(DamBreakCase, SurgeFrontFollowsMartinMoyce) {
     ++n;
   }
   const double rms = std::sqrt(sum2 / n);
-  std::printf("damBreak: RMS relative error of the surge front %.1f %% over %d points (T in [0.5, 2])\n", 100 * rms, n);
+  std::printf("damBreak: RMS relative error of the surge front %.1f %% over %d points (T in [0.5, 2])\n",
+              100 * rms, n);
   EXPECT_LE(rms, 0.10);
 }

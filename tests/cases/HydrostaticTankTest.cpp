@@ -22,7 +22,8 @@ TEST(HydrostaticTankCase, StillWaterStaysStillForTwoSeconds) {
   std::size_t nBottom = 0, nFluid = 0, surface = 0, topLayerSurface = 0, topLayer = 0;
   for (std::size_t i = 0; i < set.size(); ++i) {
     const Vec2& r = set.position[i];
-    if (set.kind[i] == particles::Kind::Wall && std::abs(r.y()) < 1e-9 && r.x() > 0.5 * dx && r.x() < 1.0 - 0.5 * dx) {
+    if (set.kind[i] == particles::Kind::Wall && std::abs(r.y()) < 1e-9 && r.x() > 0.5 * dx &&
+        r.x() < 1.0 - 0.5 * dx) {
       bottom += set.pressure[i];
       ++nBottom;
     }
@@ -38,9 +39,10 @@ TEST(HydrostaticTankCase, StillWaterStaysStillForTwoSeconds) {
   }
   bottom /= static_cast<double>(nBottom);
   const double rms = std::sqrt(sum2 / static_cast<double>(nFluid));
-  std::printf("hydrostaticTank at 2 s: mean bottom p %.2f Pa (rho g h %.2f, %.3f %%), RMS p error %.3f Pa "
-              "(%.4f %%), max |U| %.3e m/s, surface %zu of top layer %zu\n",
-              bottom, rhoGH, 100 * (bottom - rhoGH) / rhoGH, rms, 100 * rms / rhoGH, maxSpeed, surface, topLayer);
+  std::printf(
+      "hydrostaticTank at 2 s: mean bottom p %.2f Pa (rho g h %.2f, %.3f %%), RMS p error %.3f Pa "
+      "(%.4f %%), max |U| %.3e m/s, surface %zu of top layer %zu\n",
+      bottom, rhoGH, 100 * (bottom - rhoGH) / rhoGH, rms, 100 * rms / rhoGH, maxSpeed, surface, topLayer);
   EXPECT_NEAR(bottom, rhoGH, 0.01 * rhoGH);
   EXPECT_LT(rms, 0.03 * rhoGH);
   EXPECT_LT(maxSpeed, 0.01);

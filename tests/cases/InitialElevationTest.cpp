@@ -67,8 +67,10 @@ TEST(InitialElevationRigidPlateCase, GaugeAtPointSevenFollowsLinearTheory) {
   testsupport::CaseRunner c("initialElevationRigidPlate", "initialElevationRigidPlate");
   ASSERT_EQ(c.seedAndRun(), 0) << "see " << c.dir() / "log.mlpgrFsiFoam";
   const double rms = rmsDifference(c, 0.05);
-  std::printf("initialElevationRigidPlate dx = 0.05 m: RMS difference at x = 0.7 m over 0-4 s %.5f m = %.1f %% of a\n",
-              rms, 100 * rms / a);
+  std::printf(
+      "initialElevationRigidPlate dx = 0.05 m: RMS difference at x = 0.7 m over 0-4 s %.5f m = %.1f %% of "
+      "a\n",
+      rms, 100 * rms / a);
   EXPECT_LE(rms, 0.10 * a);
 }
 
@@ -82,7 +84,8 @@ TEST(InitialElevationRigidPlateCase, FineSpacingIsCloserToLinearTheory) {
   fine.set("system/controlDict", "deltaT", "0.005");
   ASSERT_EQ(fine.seedAndRun(), 0) << "see " << fine.dir() / "log.mlpgrFsiFoam";
   const double rmsCoarse = rmsDifference(coarse, 0.05), rmsFine = rmsDifference(fine, 0.025);
-  std::printf("initialElevationRigidPlate: RMS difference %.1f %% of a at dx = 0.05 m, %.1f %% at dx = 0.025 m\n",
-              100 * rmsCoarse / a, 100 * rmsFine / a);
+  std::printf(
+      "initialElevationRigidPlate: RMS difference %.1f %% of a at dx = 0.05 m, %.1f %% at dx = 0.025 m\n",
+      100 * rmsCoarse / a, 100 * rmsFine / a);
   EXPECT_LT(rmsFine, rmsCoarse);
 }

@@ -24,7 +24,7 @@ TEST(FluidRestart, SplitRunMatchesUninterruptedRunBitwise) {
   ASSERT_EQ(a.size(), b.size());
   std::size_t differing = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] || a.pressure[i] != b.pressure[i] ||
-                 a.kind[i] != b.kind[i];
+    differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
+                 a.pressure[i] != b.pressure[i] || a.kind[i] != b.kind[i];
   EXPECT_EQ(differing, 0u) << "particles differ after the restart";
 }

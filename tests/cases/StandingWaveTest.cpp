@@ -37,7 +37,8 @@ TEST(StandingWaveCase, PeriodMatchesLinearTheoryOverFivePeriods) {
     if (w.eta[i] * w.eta[i + 1] < 0.0)
       crossings.push_back(w.t[i] - w.eta[i] * (w.t[i + 1] - w.t[i]) / (w.eta[i + 1] - w.eta[i]));
   ASSERT_GE(crossings.size(), 10u) << "fewer than 5 periods of zero crossings";
-  const double period = 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double period =
+      2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   const double k = pi / 2.0;
   const double linear = 2.0 * pi / std::sqrt(9.81 * k * std::tanh(k * 1.0));
   // Amplitude decay: the extreme |eta| of the first and last half periods.
@@ -50,9 +51,10 @@ TEST(StandingWaveCase, PeriodMatchesLinearTheoryOverFivePeriods) {
   const double first = extreme(crossings[0], crossings[1]);
   const double last = extreme(crossings[crossings.size() - 2], crossings.back());
   const double periods = (crossings.size() - 2) / 2.0;
-  std::printf("standingWave: period %.4f s, linear theory %.4f s (%.2f %%), amplitude %.4f -> %.4f m over %.1f "
-              "periods (%.1f %% per period)\n",
-              period, linear, 100 * (period - linear) / linear, first, last, periods,
-              100 * (1.0 - std::pow(last / first, 1.0 / periods)));
+  std::printf(
+      "standingWave: period %.4f s, linear theory %.4f s (%.2f %%), amplitude %.4f -> %.4f m over %.1f "
+      "periods (%.1f %% per period)\n",
+      period, linear, 100 * (period - linear) / linear, first, last, periods,
+      100 * (1.0 - std::pow(last / first, 1.0 / periods)));
   EXPECT_NEAR(period, linear, 0.015 * linear);
 }

@@ -52,9 +52,11 @@ HydrostaticResult runTank(UpdateScheme scheme, MlsBasis basis, double endTime) {
   }
   r.meanBottom /= static_cast<double>(bottom);
   r.rmsError = std::sqrt(sum2 / static_cast<double>(fluid));
-  std::printf("%s/%s after %.1f s: mean bottom p %.2f Pa (rho g h %.2f), RMS p error %.2f Pa, max |U| %.2e m/s, "
-              "surface %zu of top layer %zu\n", updateSchemeName(scheme), basis == MlsBasis::Linear ? "linear" : "quadratic",
-              endTime, r.meanBottom, rho * g * depth, r.rmsError, r.maxSpeed, r.surface, r.topLayer);
+  std::printf(
+      "%s/%s after %.1f s: mean bottom p %.2f Pa (rho g h %.2f), RMS p error %.2f Pa, max |U| %.2e m/s, "
+      "surface %zu of top layer %zu\n",
+      updateSchemeName(scheme), basis == MlsBasis::Linear ? "linear" : "quadratic", endTime, r.meanBottom,
+      rho * g * depth, r.rmsError, r.maxSpeed, r.surface, r.topLayer);
   return r;
 }
 

@@ -36,7 +36,7 @@ double rmsError(const Problem& problem, double dx, int circlePoints = 8) {
   const auto pts = testclouds::jitteredSquare(dx, problem.jitter, 5);
   particles::ParticleSet set;
   for (const Vec2& p : pts) {
-    const bool top = p.y() > 1.0 - 1e-9, bottom = p.y() < 1e-9, left = p.x() < 1e-9, right = p.x() > 1.0 - 1e-9;
+    const bool top = p.y() > 1.0 - 1e-9, bottom = p.y()<1e-9, left = p.x() < 1e-9, right = p.x()> 1.0 - 1e-9;
     if (top) {
       set.add(p, particles::Kind::FreeSurface);
     } else if (bottom || left || right) {
@@ -48,8 +48,7 @@ double rmsError(const Problem& problem, double dx, int circlePoints = 8) {
   }
   const double rho = 1000.0, dt = 0.01;
   std::vector<Vec2> uStar(set.size()), wallVelocity(set.size(), Vec2::Zero());
-  for (std::size_t i = 0; i < set.size(); ++i)
-    uStar[i] = dt / rho * exactGradP(set.position[i]);
+  for (std::size_t i = 0; i < set.size(); ++i) uStar[i] = dt / rho * exactGradP(set.position[i]);
   PressureEquationSettings settings;
   settings.basis = problem.basis;
   settings.circlePoints = circlePoints;
@@ -69,14 +68,16 @@ double rmsError(const Problem& problem, double dx, int circlePoints = 8) {
   linalg::Vector p = linalg::Vector::Zero(static_cast<Eigen::Index>(set.size()));
   solver->solve(equation.rhs(), p);
   double sum = 0.0;
-  for (std::size_t i = 0; i < set.size(); ++i) sum += std::pow(p[static_cast<Eigen::Index>(i)] - exactP(set.position[i]), 2);
+  for (std::size_t i = 0; i < set.size(); ++i)
+    sum += std::pow(p[static_cast<Eigen::Index>(i)] - exactP(set.position[i]), 2);
   return std::sqrt(sum / static_cast<double>(set.size()));
 }
 
 double observedOrder(const Problem& problem, const char* label) {
   const double e1 = rmsError(problem, 0.05), e2 = rmsError(problem, 0.025), e3 = rmsError(problem, 0.0125);
   const double order = std::log2(e1 / e3) / 2.0;
-  std::printf("%-28s RMS error dx=0.05: %.3e  0.025: %.3e  0.0125: %.3e  order %.2f\n", label, e1, e2, e3, order);
+  std::printf("%-28s RMS error dx=0.05: %.3e  0.025: %.3e  0.0125: %.3e  order %.2f\n", label, e1, e2, e3,
+              order);
   return order;
 }
 
@@ -96,5 +97,6 @@ TEST(PressureEquationVerification, LinearBasisStallsAndIsFarLessAccurateThanQuad
   // jittered cloud the finest error is several times the quadratic basis's.
   EXPECT_LT(observedOrder({MlsBasis::Linear, 0.0, 2.1}, "linear, regular"), 1.0);
   EXPECT_LT(observedOrder({MlsBasis::Linear, 0.2, 2.1}, "linear, jitter 0.2 dx"), 1.0);
-  EXPECT_GT(rmsError({MlsBasis::Linear, 0.2, 2.1}, 0.0125), 4.0 * rmsError({MlsBasis::Quadratic, 0.2, 2.6}, 0.0125));
+  EXPECT_GT(rmsError({MlsBasis::Linear, 0.2, 2.1}, 0.0125),
+            4.0 * rmsError({MlsBasis::Quadratic, 0.2, 2.6}, 0.0125));
 }

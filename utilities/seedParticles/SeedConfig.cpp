@@ -25,8 +25,10 @@ io::KeyDecl kindKey() {
 }
 
 DictSchema makeTopSchema() {
-  DictSchema s{"seedParticlesDict", "system/seedParticlesDict",
-               "Initial particles of a case, written to 0/particles.vtp by seedParticles.", {}};
+  DictSchema s{"seedParticlesDict",
+               "system/seedParticlesDict",
+               "Initial particles of a case, written to 0/particles.vtp by seedParticles.",
+               {}};
   s.keys.push_back(io::scalarKey("dx", std::nullopt, "m", "particle spacing", 0.0,
                                  std::numeric_limits<double>::infinity(), true));
   s.keys.push_back(io::vectorKey("latticeOrigin", std::string("(0 0)"), "m",
@@ -60,7 +62,8 @@ DictSchema makePolygonSchema() {
 }
 
 DictSchema makeBelowSurfaceSchema() {
-  DictSchema s{"seedParticlesDict::belowSurface", "",
+  DictSchema s{"seedParticlesDict::belowSurface",
+               "",
                "Fluid region: water at rest below level + eta(x), in vertical columns at the lattice x "
                "positions; the top particle of each column lies exactly on the surface.",
                {}};
@@ -84,7 +87,8 @@ DictSchema makeFlatSchema() {
 }
 
 DictSchema makeCosineHumpSchema() {
-  DictSchema s{"seedParticlesDict::surface::cosineHump", "",
+  DictSchema s{"seedParticlesDict::surface::cosineHump",
+               "",
                "eta = a/2 (1 + cos(pi (x - x0)/d1)) for |x - x0| <= d1, else 0 (Sriram & Ma 2012, Sec. 5.3).",
                {}};
   s.keys.push_back(typeKey("cosineHump", "surface type"));
@@ -116,16 +120,20 @@ DictSchema makeSolitarySchema() {
 }
 
 DictSchema makeTableSchema() {
-  DictSchema s{"seedParticlesDict::surface::table", "",
-               "eta(x) interpolated linearly in a table, constant beyond its ends.", {}};
+  DictSchema s{"seedParticlesDict::surface::table",
+               "",
+               "eta(x) interpolated linearly in a table, constant beyond its ends.",
+               {}};
   s.keys.push_back(typeKey("table", "surface type"));
   s.keys.push_back(io::typedKey("values", KeyType::Table, std::nullopt, "m", "rows (x eta), x increasing"));
   return s;
 }
 
 DictSchema makePolylineSchema() {
-  DictSchema s{"seedParticlesDict::polyline", "",
-               "Boundary: straight segments sampled at a spacing close to dx, every vertex a particle.", {}};
+  DictSchema s{"seedParticlesDict::polyline",
+               "",
+               "Boundary: straight segments sampled at a spacing close to dx, every vertex a particle.",
+               {}};
   s.keys.push_back(typeKey("polyline", "boundary type"));
   s.keys.push_back(
       io::typedKey("points", KeyType::VectorList, std::nullopt, "m", "vertices ((x z) ...), at least 2"));
@@ -193,8 +201,8 @@ const DictSchema* schemaForType(const io::Dictionary& d, const std::string& what
   std::vector<std::string> names;
   for (const TypeChoice& c : choices) names.emplace_back(c.name);
   const std::string nearest = io::nearestKey(type, names);
-  diagnostics.error(entry->position, what + ": unknown type '" + type + "'; valid types: " +
-                                         joinNames(choices) +
+  diagnostics.error(entry->position, what + ": unknown type '" + type +
+                                         "'; valid types: " + joinNames(choices) +
                                          (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)"));
   d.markAllUsed();
   return nullptr;
@@ -231,11 +239,13 @@ std::shared_ptr<const geometry::SurfaceProfile> readSurface(const io::Dictionary
                                                             io::Diagnostics& diagnostics) {
   const Schemas& s = schemas();
   const std::string surfaceWhat = what + ", surface";
-  const DictSchema* schema = schemaForType(
-      d, surfaceWhat,
-      {{"flat", &s.flat}, {"cosineHump", &s.cosineHump}, {"cosine", &s.cosine}, {"solitary", &s.solitary},
-       {"table", &s.table}},
-      diagnostics);
+  const DictSchema* schema = schemaForType(d, surfaceWhat,
+                                           {{"flat", &s.flat},
+                                            {"cosineHump", &s.cosineHump},
+                                            {"cosine", &s.cosine},
+                                            {"solitary", &s.solitary},
+                                            {"table", &s.table}},
+                                           diagnostics);
   if (!schema) return nullptr;
   io::DictReader r(d, *schema, diagnostics);
   const std::string type = r.word("type");
@@ -368,10 +378,8 @@ std::optional<BoundarySpec> readBoundary(const std::string& name, const io::Dict
 
 bool FluidRegion::contains(const Vec2& p, double tolerance) const {
   switch (type) {
-    case Type::Box:
-      return geometry::BoundingBox{boxMin, boxMax}.contains(p, tolerance);
-    case Type::Polygon:
-      return geometry::Polygon(points).contains(p, tolerance);
+    case Type::Box: return geometry::BoundingBox{boxMin, boxMax}.contains(p, tolerance);
+    case Type::Polygon: return geometry::Polygon(points).contains(p, tolerance);
     case Type::BelowSurface:
       return p.x() >= xMin - tolerance && p.x() <= xMax + tolerance && p.y() > bottomAt(p.x()) + tolerance &&
              p.y() <= topAt(p.x()) + tolerance;
@@ -392,8 +400,8 @@ const io::DictSchema& seedParticlesDictSchema() { return schemas().top; }
 
 std::vector<const io::DictSchema*> seedParticlesSchemas() {
   const Schemas& s = schemas();
-  return {&s.top,  &s.box,    &s.polygon,  &s.belowSurface, &s.flat,  &s.cosineHump,
-          &s.cosine, &s.solitary, &s.table, &s.polyline,     &s.circle};
+  return {&s.top,    &s.box,      &s.polygon, &s.belowSurface, &s.flat,  &s.cosineHump,
+          &s.cosine, &s.solitary, &s.table,   &s.polyline,     &s.circle};
 }
 
 void registerSeedParticlesSchemas() {

@@ -47,10 +47,10 @@ struct BoundarySpec {
   std::string name;
   io::SourcePosition position;
   Type type = Type::Polyline;
-  std::vector<Vec2> points;  ///< polyline vertices [m]
-  bool closed = false;       ///< polyline: the last point joins the first
-  bool fluidLeft = true;     ///< polyline: fluid on the left of the direction of travel
-  geometry::Circle circle;   ///< circle: centre and radius [m]
+  std::vector<Vec2> points;                      ///< polyline vertices [m]
+  bool closed = false;                           ///< polyline: the last point joins the first
+  bool fluidLeft = true;                         ///< polyline: fluid on the left of the direction of travel
+  geometry::Circle circle;                       ///< circle: centre and radius [m]
   particles::Kind kind = particles::Kind::Wall;  ///< Wall, Paddle or Structure
 };
 

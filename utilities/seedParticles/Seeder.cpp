@@ -120,8 +120,7 @@ void checkResolution(const SeedConfig& config, io::Diagnostics& diagnostics) {
 std::vector<Vec2> regionCandidates(const FluidRegion& region, const geometry::SquareLattice& lattice) {
   const double tol = edgeTolerance * lattice.spacing();
   switch (region.type) {
-    case FluidRegion::Type::Box:
-      return lattice.pointsInBox({region.boxMin, region.boxMax}, tol);
+    case FluidRegion::Type::Box: return lattice.pointsInBox({region.boxMin, region.boxMax}, tol);
     case FluidRegion::Type::Polygon: {
       const geometry::Polygon polygon(region.points);
       const auto inside = [&](const Vec2& p) { return polygon.contains(p, tol); };

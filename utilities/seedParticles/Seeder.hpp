@@ -12,9 +12,9 @@ namespace mlpgr::seeding {
 /// The seeded particles (ids 0..N-1: fluid, then boundary, then dummy) and counts for the summary.
 struct SeedResult {
   particles::ParticleSet particles;
-  std::vector<std::size_t> fluidPerRegion;      ///< kept fluid particles per config.fluid entry
-  std::vector<std::size_t> boundaryPerPatch;    ///< boundary particles per patch (= config.boundaries)
-  std::vector<std::size_t> dummyPerPatch;       ///< dummy particles per patch
+  std::vector<std::size_t> fluidPerRegion;        ///< kept fluid particles per config.fluid entry
+  std::vector<std::size_t> boundaryPerPatch;      ///< boundary particles per patch (= config.boundaries)
+  std::vector<std::size_t> dummyPerPatch;         ///< dummy particles per patch
   std::vector<std::size_t> droppedDummyPerPatch;  ///< dummy points inside the fluid, left out
   std::size_t fluidCount = 0;
   std::size_t boundaryCount = 0;

@@ -28,12 +28,9 @@ std::optional<TimeDirectory> selectStartDirectory(const fs::path& caseDir, const
     return std::nullopt;
   }
   switch (config.startFrom) {
-    case StartFrom::FirstTime:
-      return times.front();
-    case StartFrom::LatestTime:
-      return times.back();
-    case StartFrom::StartTime:
-      break;
+    case StartFrom::FirstTime: return times.front();
+    case StartFrom::LatestTime: return times.back();
+    case StartFrom::StartTime: break;
   }
   for (const auto& t : times) {
     const double tolerance = 1e-12 * std::max(1.0, std::abs(config.startTime));  // names round-trip to ~1e-16

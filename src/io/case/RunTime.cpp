@@ -106,18 +106,13 @@ void RunTime::advance() {
     }
   }
   switch (config_.stopAt) {
-    case StopAt::EndTime:
-      break;
+    case StopAt::EndTime: break;
     case StopAt::WriteNow:
       writeTime_ = true;
       stopRequested_ = true;
       break;
-    case StopAt::NoWriteNow:
-      stopRequested_ = true;
-      break;
-    case StopAt::NextWrite:
-      stopRequested_ = stopRequested_ || writeTime_;
-      break;
+    case StopAt::NoWriteNow: stopRequested_ = true; break;
+    case StopAt::NextWrite: stopRequested_ = stopRequested_ || writeTime_; break;
   }
   if (writeTime_) raisePrecisionIfNeeded();
 }

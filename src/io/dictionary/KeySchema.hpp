@@ -56,11 +56,12 @@ KeyDecl scalarKey(std::string name, std::optional<std::string> def, std::string 
                   double max = std::numeric_limits<double>::infinity(), bool minExclusive = false);
 KeyDecl integerKey(std::string name, std::optional<std::string> def, std::string doc, double min, double max);
 KeyDecl boolKey(std::string name, std::optional<std::string> def, std::string doc);
-KeyDecl wordKey(std::string name, std::optional<std::string> def, std::vector<std::string> choices, std::string doc);
+KeyDecl wordKey(std::string name, std::optional<std::string> def, std::vector<std::string> choices,
+                std::string doc);
 KeyDecl stringKey(std::string name, std::optional<std::string> def, std::string doc);
 KeyDecl vectorKey(std::string name, std::optional<std::string> def, std::string unit, std::string doc);
-KeyDecl typedKey(std::string name, KeyType type, std::optional<std::string> def, std::string unit, std::string doc,
-                 std::string subSchema = "");
+KeyDecl typedKey(std::string name, KeyType type, std::optional<std::string> def, std::string unit,
+                 std::string doc, std::string subSchema = "");
 
 /// The declared keys of one dictionary (or one kind of sub-dictionary).
 struct DictSchema {

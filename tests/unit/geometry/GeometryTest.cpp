@@ -63,7 +63,7 @@ TEST(Polyline, LengthNormalsAndDistance) {
   EXPECT_NEAR((tank.segmentLeftNormal(0) - Vec2(1, 0)).norm(), 0.0, tight);
   EXPECT_NEAR((tank.segmentLeftNormal(1) - Vec2(0, 1)).norm(), 0.0, tight);
   EXPECT_NEAR(tank.distance({2, 1}), 1.0, tight);
-  EXPECT_NEAR(tank.signedDistance({2, 0.5}), 0.5, tight);   // inside: left
+  EXPECT_NEAR(tank.signedDistance({2, 0.5}), 0.5, tight);    // inside: left
   EXPECT_NEAR(tank.signedDistance({2, -0.5}), -0.5, tight);  // below the floor: right
   // Near the corner (0, 0), outside: the vertex pseudo-normal gives "right".
   EXPECT_LT(tank.signedDistance({-0.1, -0.1}), 0.0);
@@ -144,7 +144,7 @@ TEST(Lattice, IndexRangesIncludeBoundsWithinTolerance) {
 TEST(Lattice, ColumnLevelsEndExactlyAtTop) {
   const double top = 1.0 + 0.05 * 0.37;
   const auto levels = columnLevels(0.0, top, 0.05);
-  ASSERT_EQ(levels.size(), 20u);  // round(20.37) = 20
+  ASSERT_EQ(levels.size(), 20u);           // round(20.37) = 20
   EXPECT_NEAR(levels.back(), top, 1e-15);  // exact by construction (top - 0 * h)
   EXPECT_NEAR(levels.front(), top / 20.0, tight);
   EXPECT_TRUE(columnLevels(0.0, 0.02, 0.05).empty());  // round(0.4) = 0 layers

@@ -195,8 +195,9 @@ TEST(SeedParticles, BelowSurfaceFollowsABottomProfile) {
 
 TEST(SeedParticles, ThinPlateInWaterHasNoDummiesInTheFluid) {
   // A plate between lattice columns x = 0.5 and x = 0.55, water on both sides.
-  const SeedResult r = seed(boxTank(2, "    plate { type polyline; points ((0.525 0.2) (0.525 0.8)); "
-                                      "kind structure; fluidSide right; }\n"));
+  const SeedResult r = seed(boxTank(2,
+                                    "    plate { type polyline; points ((0.525 0.2) (0.525 0.8)); "
+                                    "kind structure; fluidSide right; }\n"));
   const auto& set = r.particles;
   ASSERT_EQ(set.patches.size(), 2u);
   EXPECT_EQ(set.patches[1].kind, Kind::Structure);
@@ -272,7 +273,8 @@ TEST(SeedParticles, SummaryNamesCountsAndPatches) {
 TEST(SeedParticlesErrors, OverlappingRegions) {
   const std::string text =
       "dx 0.05;\nfluid\n(\n  left { type box; min (0.05 0.05); max (0.5 1); }\n"
-      "  right { type box; min (0.5 0.05); max (1 1); }\n);\nboundaries (" + tankWalls + ");\n";
+      "  right { type box; min (0.5 0.05); max (1 1); }\n);\nboundaries (" +
+      tankWalls + ");\n";
   const std::string e = errorOf(text);
   EXPECT_TRUE(hasText(e, "seedParticlesDict:5: overlapping fluid regions 'left' and 'right'"));
 }
@@ -280,7 +282,8 @@ TEST(SeedParticlesErrors, OverlappingRegions) {
 TEST(SeedParticlesErrors, EmptyRegion) {
   const std::string text =
       "dx 0.05;\nfluid\n(\n  column { type box; min (0.05 0.05); max (1 1); }\n"
-      "  tiny { type box; min (0.01 0.01); max (0.04 0.04); }\n);\nboundaries (" + tankWalls + ");\n";
+      "  tiny { type box; min (0.01 0.01); max (0.04 0.04); }\n);\nboundaries (" +
+      tankWalls + ");\n";
   EXPECT_TRUE(hasText(errorOf(text), "seedParticlesDict:5: fluid region 'tiny' is empty"));
 }
 
@@ -288,8 +291,9 @@ TEST(SeedParticlesErrors, RegionEmptiedByTheWalls) {
   const std::string text =
       "dx 0.05;\nfluid ( film { type box; min (0 0); max (1.05 0.02); } );\nboundaries (" + tankWalls +
       ");\n";
-  EXPECT_TRUE(hasText(errorOf(text), "fluid region 'film' is empty: all its particles lie within dx/2 "
-                                     "of a boundary"));
+  EXPECT_TRUE(hasText(errorOf(text),
+                      "fluid region 'film' is empty: all its particles lie within dx/2 "
+                      "of a boundary"));
 }
 
 TEST(SeedParticlesErrors, SpacingTooCoarseForCircleAndSegment) {
@@ -316,8 +320,9 @@ TEST(SeedParticlesErrors, ReversedNormals) {
 }
 
 TEST(SeedParticlesErrors, OverlappingBoundaries) {
-  const std::string e = errorOf(boxTank(0, "    paddle { type polyline; points ((0 0.2) (0 1)); kind paddle; "
-                                           "fluidSide right; }\n"));
+  const std::string e = errorOf(boxTank(0,
+                                        "    paddle { type polyline; points ((0 0.2) (0 1)); kind paddle; "
+                                        "fluidSide right; }\n"));
   EXPECT_TRUE(hasText(e, "boundaries 'tank' and 'paddle' overlap near (0 0.25)"));
 }
 
@@ -325,8 +330,9 @@ TEST(SeedParticlesErrors, UnknownKeysAndTypesSuggestTheNearest) {
   std::string text = boxTank(0);
   text.replace(text.find("dummyLayers"), 11, "dummyLayer");
   std::string e = errorOf(text);
-  EXPECT_TRUE(hasText(e, "seedParticlesDict:2: unknown key 'dummyLayer' in seedParticlesDict; did you mean "
-                         "'dummyLayers'?"));
+  EXPECT_TRUE(hasText(e,
+                      "seedParticlesDict:2: unknown key 'dummyLayer' in seedParticlesDict; did you mean "
+                      "'dummyLayers'?"));
   text = boxTank(0);
   text.replace(text.find("max (1 1)"), 3, "maxx");
   e = errorOf(text);
@@ -334,8 +340,9 @@ TEST(SeedParticlesErrors, UnknownKeysAndTypesSuggestTheNearest) {
   text = boxTank(0);
   text.replace(text.find("type box"), 8, "type boxx");
   e = errorOf(text);
-  EXPECT_TRUE(hasText(e, "seedParticlesDict:5: fluid region 'column': unknown type 'boxx'; valid types: box, "
-                         "polygon, belowSurface (did you mean 'box'?)"));
+  EXPECT_TRUE(hasText(e,
+                      "seedParticlesDict:5: fluid region 'column': unknown type 'boxx'; valid types: box, "
+                      "polygon, belowSurface (did you mean 'box'?)"));
 }
 
 TEST(SeedParticlesErrors, BadValuesAreReportedTogether) {

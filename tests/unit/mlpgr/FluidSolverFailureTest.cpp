@@ -39,7 +39,8 @@ TEST(FluidSolverFailure, NonFiniteVelocityIsNamed) {
   set.velocity[7] = Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0);
   const std::string message = failureMessage(set);
   EXPECT_FALSE(message.empty());
-  EXPECT_TRUE(message.find("non-finite") != std::string::npos || message.find("not finite") != std::string::npos)
+  EXPECT_TRUE(message.find("non-finite") != std::string::npos ||
+              message.find("not finite") != std::string::npos)
       << message;
 }
 

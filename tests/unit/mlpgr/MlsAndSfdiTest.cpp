@@ -17,7 +17,9 @@ using namespace mlpgr::method;
 namespace {
 
 double linearField(const Vec2& x) { return 3.0 - 2.0 * x.x() + 5.0 * x.y(); }
-double quadraticField(const Vec2& x) { return 1.0 + x.x() - x.y() + 2.0 * x.x() * x.x() - 3.0 * x.x() * x.y() + 0.5 * x.y() * x.y(); }
+double quadraticField(const Vec2& x) {
+  return 1.0 + x.x() - x.y() + 2.0 * x.x() * x.x() - 3.0 * x.x() * x.y() + 0.5 * x.y() * x.y();
+}
 
 struct Cloud {
   std::vector<Vec2> points;
@@ -79,7 +81,8 @@ TEST(Mls, QuadraticBasisReproducesQuadraticFields) {
     mls.evaluate(x, 2.6 * dx, cloud.neighbours.begin(i), cloud.neighbours.end(i), cloud.points, false, r);
     ASSERT_EQ(r.order, MlsOrder::Quadratic) << "at " << x.transpose();
     double value = 0.0;
-    for (std::size_t k = 0; k < r.nodes.size(); ++k) value += r.phi[k] * quadraticField(cloud.points[static_cast<std::size_t>(r.nodes[k])]);
+    for (std::size_t k = 0; k < r.nodes.size(); ++k)
+      value += r.phi[k] * quadraticField(cloud.points[static_cast<std::size_t>(r.nodes[k])]);
     EXPECT_NEAR(value, quadraticField(x), 1e-10);
   }
 }
@@ -107,12 +110,12 @@ TEST(Sfdi, ExactForLinearFieldsOnAJitteredCloudAndMpgZeroForConstants) {
   const auto all = [](std::size_t) { return true; };
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     Vec2 g, gm;
-    ASSERT_TRUE(sfdi.gradient(cloud.points[i], f[i], cloud.neighbours.begin(i), cloud.neighbours.end(i), cloud.points,
-                              f, all, g, &gm));
+    ASSERT_TRUE(sfdi.gradient(cloud.points[i], f[i], cloud.neighbours.begin(i), cloud.neighbours.end(i),
+                              cloud.points, f, all, g, &gm));
     EXPECT_NEAR(g.x(), -2.0, 1e-9);
     EXPECT_NEAR(g.y(), 5.0, 1e-9);
-    sfdi.gradient(cloud.points[i], c[i], cloud.neighbours.begin(i), cloud.neighbours.end(i), cloud.points, c, all, g,
-                  &gm);
+    sfdi.gradient(cloud.points[i], c[i], cloud.neighbours.begin(i), cloud.neighbours.end(i), cloud.points, c,
+                  all, g, &gm);
     EXPECT_NEAR(gm.norm(), 0.0, 1e-12);  // min over neighbours of a constant is the constant
   }
 }
@@ -120,7 +123,9 @@ TEST(Sfdi, ExactForLinearFieldsOnAJitteredCloudAndMpgZeroForConstants) {
 TEST(VelocityInterpolation, ReproducesLinearVelocityFieldsExactly) {
   const double dx = 0.05;
   Cloud cloud(dx, 0.3, 3.0 * dx);
-  const auto field = [](const Vec2& x) { return Vec2(0.3 + 1.5 * x.x() - 0.7 * x.y(), -0.2 + 0.4 * x.x() + 2.0 * x.y()); };
+  const auto field = [](const Vec2& x) {
+    return Vec2(0.3 + 1.5 * x.x() - 0.7 * x.y(), -0.2 + 0.4 * x.x() + 2.0 * x.y());
+  };
   std::vector<Vec2> u(cloud.points.size());
   for (std::size_t i = 0; i < u.size(); ++i) u[i] = field(cloud.points[i]);
   VelocityInterpolation interpolation(2.1 * dx, 2.0);

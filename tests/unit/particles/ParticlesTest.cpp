@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <random>
 
+#include "../../support/TankParticles.hpp"
 #include "particles/CellList.hpp"
 #include "particles/FreeSurface.hpp"
 #include "particles/ParticleSet.hpp"
-#include "../../support/TankParticles.hpp"
 
 using namespace mlpgr;
 using namespace mlpgr::particles;
@@ -79,8 +79,9 @@ TEST(FreeSurface, IsolatedDropletIsAllSurface) {
   // A droplet of seven particles (a hexagon around one), far from everything else.
   set.add(Vec2(2.0, 2.0), Kind::Inner);
   for (int k = 0; k < 6; ++k)
-    set.add(Vec2(2.0 + dx * std::cos(k * 3.14159265358979 / 3), 2.0 + dx * std::sin(k * 3.14159265358979 / 3)),
-            Kind::Inner);
+    set.add(
+        Vec2(2.0 + dx * std::cos(k * 3.14159265358979 / 3), 2.0 + dx * std::sin(k * 3.14159265358979 / 3)),
+        Kind::Inner);
   // ... and a second droplet of two particles.
   set.add(Vec2(3.0, 1.0), Kind::Inner);
   set.add(Vec2(3.0 + dx, 1.0), Kind::Inner);

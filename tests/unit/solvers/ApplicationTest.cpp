@@ -339,6 +339,5 @@ TEST(CheckCase, BadCaseReportsEveryProblemAtOnce) {
   EXPECT_EQ(c.snapshot(), before);
 }
 
-
 }  // namespace
 }  // namespace mlpgr::testing

@@ -14,8 +14,9 @@ TEST(CheckCaseProgram, ReportsControlDictErrorsAndExitsOne) {
   const std::string before = c.snapshot();
   const auto r = runProgram(CHECK_CASE, c.dir);
   EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "system/controlDict:13: unknown key 'writeIntervall' in controlDict; did you "
-                                 "mean 'writeInterval'?"))
+  EXPECT_TRUE(contains(r.output,
+                       "system/controlDict:13: unknown key 'writeIntervall' in controlDict; did you "
+                       "mean 'writeInterval'?"))
       << r.output;
   EXPECT_EQ(c.snapshot(), before);  // checkCase writes nothing
 }

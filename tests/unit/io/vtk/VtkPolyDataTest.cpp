@@ -20,9 +20,9 @@
 #include <sstream>
 #include <string>
 
+#include "VtkTestSupport.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
-#include "VtkTestSupport.hpp"
 
 namespace mlpgr::io::vtk {
 namespace {
