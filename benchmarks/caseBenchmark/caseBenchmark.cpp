@@ -2,6 +2,7 @@
 // breakdown, on a fixed case: a 40 m x 1 m tank (the paper's Sec. 5.1 tank) at dx = 0.05 m with a
 // cosine hump of 0.1 m on the surface so the water moves (16,000 fluid particles, about 16,900 in
 // all, the size of the paper's 16,856-particle solitary-wave run), dt = 0.01 s.
+// Each step also writes particles.vtp (the "output" phase).
 // Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] [basis=linear|quadratic]
 // Threads: OMP_NUM_THREADS. Prints figures; asserts nothing.
 #ifdef _OPENMP
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "core/Timer.hpp"
@@ -71,9 +73,19 @@ int main(int argc, char** argv) {
   const double dt = 0.01;
   solver.solveStep(0.0, dt);  // warm-up: buffers reach their size
   solver.timing().reset();
+  // Output: every step writes particles.vtp (binary) into a scratch folder, as a run writing at
+  // every step would; the figure is the upper bound of the output cost.
+  const auto outputDir = std::filesystem::temp_directory_path() / "mlpgrCaseBenchmark";
+  std::filesystem::create_directories(outputDir);
+  const int outputPhase = solver.timing().phase("output");
   const double start = wallClockSeconds();
-  for (int s = 1; s <= steps; ++s) solver.solveStep(s * dt, dt);
+  for (int s = 1; s <= steps; ++s) {
+    solver.solveStep(s * dt, dt);
+    ScopedTimer timer(solver.timing(), outputPhase);
+    solver.write(outputDir, (s + 1) * dt, io::vtk::Format::Binary);
+  }
   const double wall = wallClockSeconds() - start;
+  std::filesystem::remove_all(outputDir);
   const double particleSteps = static_cast<double>(steps) * static_cast<double>(solver.particleCount());
   std::printf("caseBenchmark: %zu particles, %d steps, %s, %s basis, %d thread(s)\n", solver.particleCount(),
               steps, solverWord.c_str(), basis.c_str(), threadCount());
