@@ -59,6 +59,13 @@ int threadCount() {
 }
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::string(argv[1]) == "-help" || std::string(argv[1]) == "--help")) {
+    std::printf(
+        "Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] "
+        "[basis=linear|quadratic]\nPrints microseconds per particle-step with the breakdown; threads: "
+        "OMP_NUM_THREADS.\n");
+    return 0;
+  }
   const int steps = argc > 1 ? std::atoi(argv[1]) : 20;
   const std::string solverWord = argc > 2 ? argv[2] : "UMFPACK";
   const double dx = argc > 3 ? std::atof(argv[3]) : 0.05;
