@@ -5,16 +5,13 @@
 // Each step also writes particles.vtp (the "output" phase).
 // Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] [basis=linear|quadratic]
 // Threads: OMP_NUM_THREADS. Prints figures; asserts nothing.
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "core/Threads.hpp"
 #include "core/Timer.hpp"
 #include "mlpgr/FluidSolver.hpp"
 
@@ -49,14 +46,6 @@ particles::ParticleSet humpTank(double length, double depth, double dx) {
 }
 
 }  // namespace
-
-int threadCount() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
 
 int main(int argc, char** argv) {
   if (argc > 1 && (std::string(argv[1]) == "-help" || std::string(argv[1]) == "--help")) {

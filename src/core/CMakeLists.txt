@@ -1,3 +1,4 @@
 mlpgr_library(core
-  SOURCES AtomicFile.cpp Log.cpp Timer.cpp
-  DEPENDS Eigen3::Eigen)
+  SOURCES AtomicFile.cpp Log.cpp Threads.cpp Timer.cpp
+  DEPENDS Eigen3::Eigen
+  PRIVATE_DEPENDS mlpgr::openmp)

@@ -10,12 +10,9 @@
 #include <optional>
 #include <sstream>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "core/Threads.hpp"
 #include "io/case/TimeDirectory.hpp"
 #include "solvers/CaseSetup.hpp"
 #include "solvers/RunLoop.hpp"
@@ -94,14 +91,6 @@ std::string nowText() {
   char buffer[64];
   std::strftime(buffer, sizeof buffer, "%b %d %Y  %H:%M:%S", &local);
   return buffer;
-}
-
-int threadCount() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
 }
 
 void printBanner(const ApplicationInfo& info, int argc, char** argv, const fs::path& caseDir) {
