@@ -7,6 +7,7 @@
 #include "CloudFixtures.hpp"
 #include "mlpgr/Kernels.hpp"
 #include "mlpgr/MlsShapeFunctions.hpp"
+#include "mlpgr/PressureEquation.hpp"
 #include "mlpgr/SfdiGradient.hpp"
 #include "mlpgr/VelocityInterpolation.hpp"
 #include "particles/CellList.hpp"
@@ -136,4 +137,32 @@ TEST(VelocityInterpolation, ReproducesLinearVelocityFieldsExactly) {
                                              cloud.points, u, all);
     EXPECT_NEAR((v - field(target)).norm(), 0.0, 1e-10) << "at " << target.transpose();
   }
+}
+
+TEST(ViscousLaplacian, CircleAverageLaplacianIsExactForQuadraticFieldsWithTheQuadraticBasis) {
+  // The viscous term nu lap u (Eq. 7) uses the pressure row's operator (4/R^2)[(1/K) sum_k u(x_k) -
+  // u(x_i)]: with an MLS basis that reproduces quadratics, exact for u = (x^2 + z, x z) (lap = (2, 0)).
+  const double dx = 0.05;
+  Cloud cloud(dx, 0.2, 3.2 * dx);
+  particles::ParticleSet set;
+  for (const Vec2& p : cloud.points) set.add(p, particles::Kind::Inner);
+  std::vector<Vec2> u(set.size());
+  for (std::size_t i = 0; i < u.size(); ++i)
+    u[i] = Vec2(set.position[i].x() * set.position[i].x() + set.position[i].y(),
+                set.position[i].x() * set.position[i].y());
+  PressureEquationSettings settings;
+  settings.basis = MlsBasis::Quadratic;
+  settings.mlsSupport = 2.6;
+  PressureEquation equation(settings);
+  std::vector<Vec2> lap;
+  equation.laplacian(set, set.position, u, cloud.neighbours, dx, lap);
+  int checked = 0;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const Vec2& r = set.position[i];
+    if (r.x() < 0.2 || r.x() > 0.8 || r.y() < 0.2 || r.y() > 0.8) continue;  // full supports only
+    EXPECT_NEAR(lap[i].x(), 2.0, 1e-6) << "at " << r.transpose();
+    EXPECT_NEAR(lap[i].y(), 0.0, 1e-6) << "at " << r.transpose();
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
 }
