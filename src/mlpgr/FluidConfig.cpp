@@ -80,7 +80,7 @@ const io::DictSchema& mlpgrSchemesSchema() {
        io::scalarKey(
            "wetRadius", "2", "dx",
            "A boundary particle with a fluid particle this far in front of it "
-           "(along its normal, within 0.75 dx across) is wet (Neumann row); dry ones have p = 0 and stay "
+           "(along its normal, within 0.55 dx across) is wet (Neumann row); dry ones have p = 0 and stay "
            "out of interpolations",
            0.5, 4.0),
        io::scalarKey("wallClearance", "0.5", "dx",

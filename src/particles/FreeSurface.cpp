@@ -8,9 +8,12 @@ void markActive(const ParticleSet& set, const std::vector<Vec2>& positions, cons
                 double dx, double wetRadius, std::vector<std::uint8_t>& active) {
   const std::size_t n = set.size();
   active.assign(n, 0);
-  const double reach = wetRadius * dx, halfWidth = 0.75 * dx;
+  const double reach = wetRadius * dx, halfWidth = 0.55 * dx;
   // Wet: a fluid particle in front of the boundary particle, within `reach` along the inward normal
-  // and 0.75 dx across it (so a wall particle just above the water line stays dry).
+  // and 0.55 dx across it, so a wall particle above the water line stays dry even when the top
+  // particle next to the wall is within a spacing of it (0.75 dx let the wall above the contact
+  // line get wet; the corner particle then looked surrounded, lost its surface flag and blew up:
+  // initial elevation at dx = 0.025 m broke down at t = 1.18 s, and runs to 4 s with 0.55).
   const auto inFront = [&](std::size_t b, std::size_t j) {
     const Vec2 d = positions[j] - positions[b];
     const double along = -d.dot(set.normal[b]);

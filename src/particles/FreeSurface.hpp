@@ -20,7 +20,7 @@ struct FreeSurfaceConfig {
 };
 
 /// Marks which particles take part in the pressure field: fluid particles, wet boundary particles
-/// (a fluid particle in front of it: within wetRadius * dx along the inward normal and 0.75 dx
+/// (a fluid particle in front of it: within wetRadius * dx along the inward normal and 0.55 dx
 /// across it; or a boundary particle between two wet ones, as in a corner under water) and dummy particles of
 /// wet parents. Dry boundary particles (above the water, ahead of a front) are left out of surface detection
 /// and of every interpolation; their p is 0.
