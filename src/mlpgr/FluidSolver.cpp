@@ -130,19 +130,19 @@ void FluidSolver::findNeighbours(const std::vector<Vec2>& positions) {
   neighbours_.build(cells_, neighbourRadius());
 }
 
-double FluidSolver::maxDeltaT(double maxCo) const {
+double FluidSolver::maxFluidSpeed() const {
   double umax = 0.0;
   for (std::size_t i = 0; i < set_.size(); ++i)
     if (particles::isFluid(set_.kind[i])) umax = std::max(umax, set_.velocity[i].norm());
+  return umax;
+}
+
+double FluidSolver::maxDeltaT(double maxCo) const {
+  const double umax = maxFluidSpeed();
   return umax > 0.0 ? maxCo * dx_ / umax : std::numeric_limits<double>::max();
 }
 
-double FluidSolver::courantNumber(double dt) const {
-  double umax = 0.0;
-  for (std::size_t i = 0; i < set_.size(); ++i)
-    if (particles::isFluid(set_.kind[i])) umax = std::max(umax, set_.velocity[i].norm());
-  return umax * dt / dx_;
-}
+double FluidSolver::courantNumber(double dt) const { return maxFluidSpeed() * dt / dx_; }
 
 void FluidSolver::predict(double dt) {
   const std::size_t n = set_.size();
@@ -167,9 +167,7 @@ void FluidSolver::predict(double dt) {
       predicted_[i] = set_.position[i];
     }
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (set_.kind[i] == Kind::Dummy && set_.parent[i] >= 0)
-      uStar_[i] = uStar_[static_cast<std::size_t>(set_.parent[i])];
+  particles::copyToDummies(set_, uStar_);
 }
 
 double FluidSolver::numberDensity(std::size_t i, const std::vector<Vec2>& positions) const {
@@ -318,9 +316,7 @@ void FluidSolver::slipVelocities() {
     const Vec2 fluid = sumW > 0.0 ? Vec2(sumU / sumW) : boundaryVelocity_[i];
     set_.velocity[i] = fluid + (boundaryVelocity_[i].dot(nb) - fluid.dot(nb)) * nb;
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (set_.kind[i] == Kind::Dummy && set_.parent[i] >= 0)
-      set_.velocity[i] = set_.velocity[static_cast<std::size_t>(set_.parent[i])];
+  particles::copyToDummies(set_, set_.velocity);
 }
 
 void FluidSolver::keepOffWalls() {
@@ -396,10 +392,7 @@ void FluidSolver::solveStep(double time, double dt) {
   keepOffWalls();
   ++step_;
   stats_.assembly = equation_->stats();
-  stats_.maxSpeed = 0.0;
-  for (std::size_t i = 0; i < set_.size(); ++i)
-    if (particles::isFluid(set_.kind[i]))
-      stats_.maxSpeed = std::max(stats_.maxSpeed, set_.velocity[i].norm());
+  stats_.maxSpeed = maxFluidSpeed();
   checkState(time + dt);
 }
 

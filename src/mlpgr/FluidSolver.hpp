@@ -68,6 +68,7 @@ class FluidSolver : public solvers::SolverModule {
   void keepOffWalls();
   void checkState(double time) const;
   double neighbourRadius() const;
+  double maxFluidSpeed() const;  ///< largest |U| over the fluid particles [m/s]
 
   FluidConfig config_;
   std::vector<io::EffectiveSetting> settings_;

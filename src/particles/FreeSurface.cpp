@@ -46,9 +46,7 @@ void markActive(const ParticleSet& set, const std::vector<Vec2>& positions, cons
     if (wetNeighbours >= 2) corners.push_back(i);
   }
   for (std::size_t i : corners) active[i] = 1;
-  for (std::size_t i = 0; i < n; ++i)
-    if (set.kind[i] == Kind::Dummy && set.parent[i] >= 0)
-      active[i] = active[static_cast<std::size_t>(set.parent[i])];
+  copyToDummies(set, active);
 }
 
 bool FreeSurfaceDetector::isSurface(std::size_t i, const std::vector<Vec2>& positions,

@@ -50,4 +50,12 @@ class ParticleSet {
   std::size_t fluidCount() const;
 };
 
+/// Gives every dummy particle the value of the boundary particle it mirrors (velocity, u*, flags).
+template <class T>
+void copyToDummies(const ParticleSet& set, std::vector<T>& values) {
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set.kind[i] == Kind::Dummy && set.parent[i] >= 0)
+      values[i] = values[static_cast<std::size_t>(set.parent[i])];
+}
+
 }  // namespace mlpgr::particles
