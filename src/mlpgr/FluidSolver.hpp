@@ -44,6 +44,8 @@ class FluidSolver : public solvers::SolverModule {
   std::vector<std::string> stepReport() const override;
   std::size_t particleCount() const override { return set_.size(); }
   std::vector<const io::Dictionary*> dictionaries() const override;
+  const particles::ParticleSet* particleSet() const override { return &set_; }
+  double particleSpacing() const override { return dx_; }
 
   const particles::ParticleSet& particles() const { return set_; }
   particles::ParticleSet& particles() { return set_; }

@@ -10,6 +10,10 @@
 #include "io/dictionary/KeySchema.hpp"
 #include "io/vtk/VtkPolyData.hpp"
 
+namespace mlpgr::particles {
+class ParticleSet;
+}
+
 namespace mlpgr::solvers {
 
 /// What the loop tells a module about the case it runs in.
@@ -51,6 +55,11 @@ class SolverModule {
   virtual std::vector<std::string> stepReport() const = 0;
   /// Number of particles (for cost per particle-step).
   virtual std::size_t particleCount() const = 0;
+
+  /// The particles, for function objects (gauges, probes, forces); nullptr if the module has none.
+  virtual const particles::ParticleSet* particleSet() const { return nullptr; }
+  /// The particle spacing dx [m]; 0 if the module has no particles.
+  virtual double particleSpacing() const { return 0.0; }
 
   /// The dictionaries read() parsed and keeps alive, so that the loop and checkCase can report
   /// entries nothing used (an error). Default: none (the module checks its own).
