@@ -113,24 +113,6 @@ const io::DictSchema& mlpgrSolutionSchema() {
 
 namespace {
 
-std::shared_ptr<io::Dictionary> loadOptional(const std::filesystem::path& file,
-                                             io::Diagnostics& diagnostics) {
-  if (!std::filesystem::exists(file)) return std::make_shared<io::Dictionary>(file.filename().string());
-  try {
-    return std::make_shared<io::Dictionary>(io::Dictionary::fromFile(file));
-  } catch (const io::DictionaryParseError& e) {
-    diagnostics.error(e.position(), e.what());
-  }
-  return std::make_shared<io::Dictionary>(file.filename().string());
-}
-
-void append(std::vector<io::EffectiveSetting>& out, const io::DictReader& reader, const std::string& prefix) {
-  for (auto s : reader.settings()) {
-    s.key = prefix + s.key;
-    out.push_back(s);
-  }
-}
-
 PhysicalProperties readPhysical(const io::Dictionary& dict, io::Diagnostics& diagnostics,
                                 std::vector<io::EffectiveSetting>& settings) {
   io::DictReader r(dict, physicalPropertiesSchema(), diagnostics);
@@ -139,7 +121,7 @@ PhysicalProperties readPhysical(const io::Dictionary& dict, io::Diagnostics& dia
   p.nu = r.scalar("nu");
   p.g = r.vector("g");
   r.finish();
-  append(settings, r, "physicalProperties/");
+  io::appendSettings(settings, r, "physicalProperties/");
   return p;
 }
 
@@ -164,7 +146,7 @@ SchemeSettings readSchemes(const io::Dictionary& dict, io::Diagnostics& diagnost
   s.domainMargin = r.scalar("domainMargin");
   const io::Dictionary* fs = r.dict("freeSurface");
   r.finish();
-  append(settings, r, "mlpgrSchemes/");
+  io::appendSettings(settings, r, "mlpgrSchemes/");
   const io::Dictionary empty("freeSurface");
   io::DictReader f(fs ? *fs : empty, freeSurfaceSchema(), diagnostics);
   s.surface =
@@ -175,7 +157,7 @@ SchemeSettings readSchemes(const io::Dictionary& dict, io::Diagnostics& diagnost
   s.freeSurface.coneHalfAngle = f.scalar("coneHalfAngle");
   s.freeSurface.minNeighbours = static_cast<int>(f.integer("minNeighbours"));
   f.finish();
-  append(settings, f, "mlpgrSchemes/freeSurface/");
+  io::appendSettings(settings, f, "mlpgrSchemes/freeSurface/");
   return s;
 }
 
@@ -191,7 +173,7 @@ SolutionSettings readSolution(const io::Dictionary& dict, io::Diagnostics& diagn
   s.solver.gmresRestart = static_cast<int>(r.integer("gmresRestart"));
   s.maxRelativeResidual = r.scalar("maxRelativeResidual");
   r.finish();
-  append(settings, r, "mlpgrSolution/");
+  io::appendSettings(settings, r, "mlpgrSolution/");
   return s;
 }
 
@@ -210,9 +192,9 @@ FluidConfig readFluidConfig(const std::filesystem::path& caseDir, io::Diagnostic
   }();
   (void)registered;
   FluidConfig config;
-  auto physical = loadOptional(caseDir / "constant" / "physicalProperties", diagnostics);
-  auto schemes = loadOptional(caseDir / "system" / "mlpgrSchemes", diagnostics);
-  auto solution = loadOptional(caseDir / "system" / "mlpgrSolution", diagnostics);
+  auto physical = io::loadDictionaryIfPresent(caseDir / "constant" / "physicalProperties", diagnostics);
+  auto schemes = io::loadDictionaryIfPresent(caseDir / "system" / "mlpgrSchemes", diagnostics);
+  auto solution = io::loadDictionaryIfPresent(caseDir / "system" / "mlpgrSolution", diagnostics);
   config.physical = readPhysical(*physical, diagnostics, settings);
   config.schemes = readSchemes(*schemes, diagnostics, settings);
   config.solution = readSolution(*solution, diagnostics, settings);

@@ -144,7 +144,16 @@ double FluidSolver::maxDeltaT(double maxCo) const {
 
 double FluidSolver::courantNumber(double dt) const { return maxFluidSpeed() * dt / dx_; }
 
-void FluidSolver::predict(double dt) {
+void FluidSolver::moveBoundaries(double time, double dt) {
+  // Boundary particles rest unless a motion moves them; the normals at the end of the step are the
+  // ones the assembly, the wet test and the slip condition use.
+  if (motions_.empty()) return;
+  boundaryNormal_ = set_.normal;
+  for (auto* motion : motions_) motion->move(time, dt, set_, predicted_, boundaryVelocity_, boundaryNormal_);
+  set_.normal.swap(boundaryNormal_);
+}
+
+void FluidSolver::predict(double time, double dt) {
   const std::size_t n = set_.size();
   const auto& phys = config_.physical;
   startPosition_ = set_.position;
@@ -168,6 +177,7 @@ void FluidSolver::predict(double dt) {
     }
   }
   particles::copyToDummies(set_, uStar_);
+  moveBoundaries(time, dt);
 }
 
 double FluidSolver::numberDensity(std::size_t i, const std::vector<Vec2>& positions) const {
@@ -291,6 +301,9 @@ void FluidSolver::interpolateVelocities() {
     if (!(imlpgr && k == Kind::Inner)) set_.velocity[i] = uNew_[i];
     set_.position[i] = movePosition_[i];
   }
+  if (!motions_.empty())
+    for (std::size_t i = 0; i < n; ++i)
+      if (!particles::isFluid(set_.kind[i])) set_.position[i] = predicted_[i];
   slipVelocities();
 }
 
@@ -376,7 +389,7 @@ void FluidSolver::solveStep(double time, double dt) {
                  "converge for its waves (METHOD.md Sec. 10)");
     warnedSpacingRatio_ = true;
   }
-  predict(dt);
+  predict(time, dt);
   findNeighbours(predicted_);
   {
     ScopedTimer timer(timing_, tSurface_);
@@ -390,6 +403,7 @@ void FluidSolver::solveStep(double time, double dt) {
   correct(dt);
   interpolateVelocities();
   keepOffWalls();
+  for (auto* motion : motions_) motion->accept();
   ++step_;
   stats_.assembly = equation_->stats();
   stats_.maxSpeed = maxFluidSpeed();

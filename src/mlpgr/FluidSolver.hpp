@@ -9,6 +9,7 @@
 #include "linalg/LinearSolver.hpp"
 #include "mlpgr/FluidConfig.hpp"
 #include "mlpgr/PressureEquation.hpp"
+#include "particles/BoundaryMotion.hpp"
 #include "particles/CellList.hpp"
 #include "particles/FreeSurface.hpp"
 #include "particles/ParticleSet.hpp"
@@ -47,6 +48,10 @@ class FluidSolver : public solvers::SolverModule {
   const particles::ParticleSet* particleSet() const override { return &set_; }
   double particleSpacing() const override { return dx_; }
 
+  /// A moving boundary (wavemaker, plate) that sets its particles every step; not owned, must
+  /// outlive the solver.
+  void addBoundaryMotion(particles::BoundaryMotion* motion) { motions_.push_back(motion); }
+
   const particles::ParticleSet& particles() const { return set_; }
   particles::ParticleSet& particles() { return set_; }
   double spacing() const { return dx_; }
@@ -59,7 +64,8 @@ class FluidSolver : public solvers::SolverModule {
 
  private:
   void initialise();
-  void predict(double dt);
+  void predict(double time, double dt);
+  void moveBoundaries(double time, double dt);
   void findNeighbours(const std::vector<Vec2>& positions);
   void solvePressure(double dt);
   double numberDensity(std::size_t i, const std::vector<Vec2>& positions) const;
@@ -86,10 +92,11 @@ class FluidSolver : public solvers::SolverModule {
   std::unique_ptr<particles::FreeSurfaceDetector> detector_;
   std::unique_ptr<PressureEquation> equation_;
   std::unique_ptr<linalg::LinearSolver> linearSolver_;
+  std::vector<particles::BoundaryMotion*> motions_;
 
   // Work arrays reused every step.
   std::vector<Vec2> startPosition_, predicted_, uStar_, boundaryVelocity_, laplacianU_, dataSite_, uNew_,
-      movePosition_;
+      movePosition_, boundaryNormal_;
   std::vector<std::uint8_t> active_;
   std::vector<double> compression_;  ///< max(0, n*/n0 - 1) per particle (densityWeight > 0)
   double referenceDensity_ = 0.0;    ///< n0: particle number density of the initial interior

@@ -1,1 +1,1 @@
-mlpgr_executable(mlpgrFsiFoam SOURCES main.cpp DEPENDS mlpgr::solvers mlpgr::mlpgr)
+mlpgr_executable(mlpgrFsiFoam SOURCES main.cpp DEPENDS mlpgr::solvers mlpgr::fsi)

@@ -353,4 +353,22 @@ void DictReader::finish() {
   }
 }
 
+std::shared_ptr<Dictionary> loadDictionaryIfPresent(const std::filesystem::path& file,
+                                                    Diagnostics& diagnostics) {
+  if (!std::filesystem::exists(file)) return std::make_shared<Dictionary>(file.filename().string());
+  try {
+    return std::make_shared<Dictionary>(Dictionary::fromFile(file));
+  } catch (const DictionaryParseError& e) {
+    diagnostics.error(e.position(), e.what());
+  }
+  return std::make_shared<Dictionary>(file.filename().string());
+}
+
+void appendSettings(std::vector<EffectiveSetting>& out, const DictReader& reader, const std::string& prefix) {
+  for (auto setting : reader.settings()) {
+    setting.key = prefix + setting.key;
+    out.push_back(std::move(setting));
+  }
+}
+
 }  // namespace mlpgr::io

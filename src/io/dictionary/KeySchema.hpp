@@ -2,7 +2,9 @@
 // Key declarations: each module declares its keys once (type, default, range or choices, unit,
 // one line of documentation). The same declaration validates input, prints effective settings,
 // feeds checkCase and the generated dictionary reference.
+#include <filesystem>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -168,6 +170,15 @@ class SchemaRegistry {
  private:
   std::vector<const DictSchema*> schemas_;
 };
+
+/// The dictionary in `file`, or an empty one named after the file when it does not exist or does not
+/// parse (the parse error goes to `diagnostics`). Shared so that a module can keep it alive for the
+/// unused-entry check.
+std::shared_ptr<Dictionary> loadDictionaryIfPresent(const std::filesystem::path& file,
+                                                    Diagnostics& diagnostics);
+
+/// Appends the reader's effective settings to `out`, keys prefixed by `prefix` ("mlpgrSchemes/").
+void appendSettings(std::vector<EffectiveSetting>& out, const DictReader& reader, const std::string& prefix);
 
 /// Markdown reference of the given schemas: every dictionary, key, type, default, range, unit, doc.
 std::string dictionaryReferenceMarkdown(const std::vector<const DictSchema*>& schemas);

@@ -1,0 +1,3 @@
+mlpgr_library(fsi
+  SOURCES FsiSolver.cpp
+  DEPENDS mlpgr::mlpgr mlpgr::waves mlpgr::solvers)

@@ -1,0 +1,43 @@
+#pragma once
+// The mlpgrFsiFoam solver module: the IMLPG_R fluid (mlpgr::method::FluidSolver) with the moving
+// boundaries a case asks for: a wavemaker (constant/waveMakerProperties) and, later, elastic plates.
+// Models that a case does not name are not built and cost nothing.
+#include <memory>
+
+#include "mlpgr/FluidSolver.hpp"
+#include "solvers/SolverModule.hpp"
+#include "waves/WaveMaker.hpp"
+
+namespace mlpgr::fsi {
+
+class FsiSolver : public solvers::SolverModule {
+ public:
+  std::string name() const override { return "mlpgrFsi"; }
+  void read(const solvers::CaseContext& context, io::Diagnostics& diagnostics) override;
+  void readState(const io::Dictionary& state) override;
+  double maxDeltaT(double maxCo) const override { return fluid_.maxDeltaT(maxCo); }
+  double courantNumber(double dt) const override { return fluid_.courantNumber(dt); }
+  void solveStep(double time, double dt) override { fluid_.solveStep(time, dt); }
+  std::vector<std::string> write(const std::filesystem::path& dir, double time,
+                                 io::vtk::Format format) const override;
+  void writeState(io::Dictionary& state) const override;
+  std::vector<std::string> stepReport() const override;
+  std::size_t particleCount() const override { return fluid_.particleCount(); }
+  std::vector<const io::Dictionary*> dictionaries() const override;
+  const particles::ParticleSet* particleSet() const override { return fluid_.particleSet(); }
+  double particleSpacing() const override { return fluid_.particleSpacing(); }
+
+  const method::FluidSolver& fluid() const { return fluid_; }
+  const waves::WaveMaker* waveMaker() const { return waveMaker_.get(); }
+
+ private:
+  method::FluidSolver fluid_;
+  std::unique_ptr<waves::WaveMaker> waveMaker_;
+  std::vector<io::EffectiveSetting> settings_;
+  std::vector<std::shared_ptr<io::Dictionary>> dictionaries_;
+};
+
+/// Factory used by mlpgrFsiFoam and checkCase.
+std::unique_ptr<solvers::SolverModule> makeFsiSolver();
+
+}  // namespace mlpgr::fsi

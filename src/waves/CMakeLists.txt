@@ -1,0 +1,3 @@
+mlpgr_library(waves
+  SOURCES PaddleLaw.cpp WaveMakerConfig.cpp WaveMaker.cpp
+  DEPENDS mlpgr::particles mlpgr::dictionary mlpgr::core)
