@@ -1,0 +1,322 @@
+#include "beam/BeamModel.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "beam/HermiteElement.hpp"
+#include "core/Error.hpp"
+#include "core/Types.hpp"
+
+namespace mlpgr::beam {
+
+const char* supportTypeName(SupportType type) {
+  switch (type) {
+    case SupportType::Clamped: return "clamped";
+    case SupportType::Pinned: return "pinned";
+    case SupportType::Free: return "free";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+/// Legendre polynomial P_n(x) and its derivative (three-term recurrence).
+std::pair<double, double> legendre(int n, double x) {
+  double previous = 1.0;
+  double value = x;
+  for (int k = 2; k <= n; ++k) {
+    const double next = ((2.0 * k - 1.0) * x * value - (k - 1.0) * previous) / k;
+    previous = value;
+    value = next;
+  }
+  return {value, n * (x * value - previous) / (x * x - 1.0)};
+}
+
+/// Gauss-Legendre points on [0, 1] and their weights (summing to 1), by Newton iteration on P_n.
+void gaussLegendre(int n, std::vector<double>& points, std::vector<double>& weights) {
+  points.assign(n, 0.0);
+  weights.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    double x = std::cos(pi * (i + 0.75) / (n + 0.5));
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      const auto [p, dp] = legendre(n, x);
+      const double dx = p / dp;
+      x -= dx;
+      if (std::fabs(dx) < 1e-15) break;
+    }
+    const double dp = legendre(n, x).second;
+    points[i] = 0.5 * (1.0 - x);
+    weights[i] = 1.0 / ((1.0 - x * x) * dp * dp);  // 2 / ((1 - x^2) P_n'^2) on [-1, 1], halved
+  }
+}
+
+}  // namespace
+
+BeamModel::BeamModel(std::string name, double length, double bendingStiffness, double massPerLength,
+                     int elements, std::vector<Support> supports)
+    : name_(std::move(name)),
+      length_(length),
+      bendingStiffness_(bendingStiffness),
+      massPerLength_(massPerLength),
+      elements_(elements),
+      supports_(std::move(supports)) {
+  const std::string plate = "plate '" + name_ + "': ";
+  if (!(length_ > 0.0)) throw InputError(plate + "the length must be > 0 m, got " + formatNumber(length_));
+  if (!(bendingStiffness_ > 0.0))
+    throw InputError(plate + "the bending stiffness EI must be > 0 N m, got " +
+                     formatNumber(bendingStiffness_));
+  if (!(massPerLength_ > 0.0))
+    throw InputError(plate + "the mass per length must be > 0 kg/m^2, got " + formatNumber(massPerLength_));
+  if (elements_ < 1) throw InputError(plate + "needs at least one element, got " + std::to_string(elements_));
+  checkSupports();
+  buildDofMaps();
+  assemble();
+}
+
+int BeamModel::nearestNode(double s) const {
+  const long node = std::lround(s / elementLength());
+  return static_cast<int>(std::clamp<long>(node, 0, elements_));
+}
+
+void BeamModel::checkSupports() const {
+  const std::string plate = "plate '" + name_ + "': ";
+  const double slack = 1e-9 * length_;
+  bool clamped = false;
+  std::vector<int> pinnedNodes;
+  std::string list;
+  for (const Support& support : supports_) {
+    if (support.position < -slack || support.position > length_ + slack) {
+      throw InputError(plate + "a " + supportTypeName(support.type) +
+                       " support at s = " + formatNumber(support.position) + " m lies outside the beam [0, " +
+                       formatNumber(length_) + "] m");
+    }
+    list += (list.empty() ? "" : ", ") + std::string(supportTypeName(support.type)) + " at " +
+            formatNumber(support.position) + " m";
+    if (support.type == SupportType::Clamped) clamped = true;
+    if (support.type != SupportType::Free) pinnedNodes.push_back(nearestNode(support.position));
+  }
+  std::sort(pinnedNodes.begin(), pinnedNodes.end());
+  pinnedNodes.erase(std::unique(pinnedNodes.begin(), pinnedNodes.end()), pinnedNodes.end());
+  if (clamped || pinnedNodes.size() >= 2) return;
+  std::string message = plate + "the supports (" + (list.empty() ? "none" : list) +
+                        ") do not prevent rigid-body motion: the beam needs a clamped support or pinned "
+                        "supports at two different nodes";
+  if (pinnedNodes.size() == 1 && supports_.size() > 1) {
+    message +=
+        " (the supports snap to the same node at s = " + formatNumber(nodePosition(pinnedNodes.front())) +
+        " m with " + std::to_string(elements_) + " elements)";
+  }
+  throw InputError(message);
+}
+
+void BeamModel::buildDofMaps() {
+  std::vector<bool> constrained(fullDofCount(), false);
+  for (const Support& support : supports_) {
+    const int node = nearestNode(support.position);
+    if (support.type != SupportType::Free) constrained[2 * node] = true;
+    if (support.type == SupportType::Clamped) constrained[2 * node + 1] = true;
+  }
+  fullToFree_.assign(fullDofCount(), -1);
+  freeToFull_.clear();
+  for (int dof = 0; dof < fullDofCount(); ++dof) {
+    if (constrained[dof]) continue;
+    fullToFree_[dof] = static_cast<int>(freeToFull_.size());
+    freeToFull_.push_back(dof);
+  }
+}
+
+void BeamModel::assemble() {
+  const double h = elementLength();
+  const ElementMatrix k = hermiteStiffness(bendingStiffness_, h);
+  const ElementMatrix m = hermiteMass(massPerLength_, h);
+  std::vector<Eigen::Triplet<double>> kEntries;
+  std::vector<Eigen::Triplet<double>> mEntries;
+  for (int e = 0; e < elements_; ++e) {
+    for (int i = 0; i < 4; ++i) {
+      const int fi = fullToFree_[2 * e + i];
+      if (fi < 0) continue;
+      for (int j = 0; j < 4; ++j) {
+        const int fj = fullToFree_[2 * e + j];
+        if (fj < 0) continue;
+        kEntries.emplace_back(fi, fj, k(i, j));
+        mEntries.emplace_back(fi, fj, m(i, j));
+      }
+    }
+  }
+  const int n = freeDofCount();
+  stiffness_.resize(n, n);
+  mass_.resize(n, n);
+  stiffness_.setFromTriplets(kEntries.begin(), kEntries.end());
+  mass_.setFromTriplets(mEntries.begin(), mEntries.end());
+  auto solver = std::make_shared<Eigen::SimplicialLDLT<SparseMatrix>>(stiffness_);
+  if (solver->info() != Eigen::Success) {
+    throw NumericalError("plate '" + name_ + "': the factorisation of the stiffness matrix failed");
+  }
+  staticSolver_ = solver;
+}
+
+std::pair<int, double> BeamModel::locate(double s) const {
+  const double h = elementLength();
+  const double clamped = std::clamp(s, 0.0, length_);
+  const int e = std::min(static_cast<int>(clamped / h), elements_ - 1);
+  return {e, (clamped - e * h) / h};
+}
+
+void BeamModel::checkSize(const Vector& v, const char* what) const {
+  if (v.size() != freeDofCount()) {
+    throw std::invalid_argument(std::string("BeamModel '") + name_ + "': " + what + " has " +
+                                std::to_string(v.size()) + " entries, the model " +
+                                std::to_string(freeDofCount()) + " free dofs");
+  }
+}
+
+Eigen::Matrix<double, 4, 1> BeamModel::elementValues(const Vector& free, int element) const {
+  Eigen::Matrix<double, 4, 1> values;
+  for (int i = 0; i < 4; ++i) {
+    const int f = fullToFree_[2 * element + i];
+    values[i] = f < 0 ? 0.0 : free[f];
+  }
+  return values;
+}
+
+void BeamModel::addElementLoad(Vector& full, int element, const Eigen::Matrix<double, 4, 1>& load) const {
+  full.segment<4>(2 * element) += load;
+}
+
+Vector BeamModel::loadFromPointPressures(const std::vector<double>& s, const std::vector<double>& netPressure,
+                                         const std::vector<double>& tributaryLength) const {
+  if (s.size() != netPressure.size() || s.size() != tributaryLength.size()) {
+    throw std::invalid_argument("BeamModel::loadFromPointPressures: " + std::to_string(s.size()) +
+                                " positions, " + std::to_string(netPressure.size()) + " pressures and " +
+                                std::to_string(tributaryLength.size()) + " tributary lengths");
+  }
+  const double slack = 1e-9 * length_;
+  const double h = elementLength();
+  Vector full = Vector::Zero(fullDofCount());
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    if (!(s[j] >= -slack && s[j] <= length_ + slack)) {
+      throw InputError("plate '" + name_ + "': a load sample at s = " + formatNumber(s[j]) +
+                       " m lies outside the beam [0, " + formatNumber(length_) + "] m");
+    }
+    const auto [e, xi] = locate(s[j]);
+    addElementLoad(full, e, hermiteShape(xi, h) * (netPressure[j] * tributaryLength[j]));
+  }
+  return restrictToFree(full);
+}
+
+Vector BeamModel::loadFromFunction(const std::function<double(double)>& q, int gaussPoints) const {
+  if (gaussPoints < 1 || gaussPoints > 20) {
+    throw std::invalid_argument("BeamModel::loadFromFunction: gaussPoints must be in [1, 20], got " +
+                                std::to_string(gaussPoints));
+  }
+  std::vector<double> points;
+  std::vector<double> weights;
+  gaussLegendre(gaussPoints, points, weights);
+  const double h = elementLength();
+  Vector full = Vector::Zero(fullDofCount());
+  for (int e = 0; e < elements_; ++e) {
+    ElementVector load = ElementVector::Zero();
+    for (int g = 0; g < gaussPoints; ++g) {
+      load += hermiteShape(points[g], h) * (q((e + points[g]) * h) * weights[g] * h);
+    }
+    addElementLoad(full, e, load);
+  }
+  return restrictToFree(full);
+}
+
+Vector BeamModel::solveStatic(const Vector& load) const {
+  checkSize(load, "the load");
+  Vector w = staticSolver_->solve(load);
+  if (staticSolver_->info() != Eigen::Success || !w.allFinite()) {
+    throw NumericalError("plate '" + name_ + "': the static solve failed");
+  }
+  return w;
+}
+
+Modes BeamModel::modes(int count) const {
+  if (count < 1) throw std::invalid_argument("BeamModel::modes: count must be >= 1");
+  // Solved as M phi = mu K phi with mu = 1 / omega^2 (K is positive definite with the supports): the
+  // dense solver's error is about eps * mu_max, i.e. relative to the lowest modes, which stay accurate
+  // to round-off even on fine meshes (K phi = omega^2 M phi would lose eps * omega_max^2 instead).
+  const Eigen::MatrixXd k(stiffness_);
+  const Eigen::MatrixXd m(mass_);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(m, k);
+  if (solver.info() != Eigen::Success) {
+    throw NumericalError("plate '" + name_ + "': the generalized eigenvalue problem did not converge");
+  }
+  const int dofs = freeDofCount();
+  const int n = std::min(count, dofs);
+  Modes result;
+  result.shapes.resize(dofs, n);
+  for (int i = 0; i < n; ++i) {
+    const int j = dofs - 1 - i;  // ascending mu: the lowest frequencies are last
+    const double mu = solver.eigenvalues()[j];
+    if (!(mu > 0.0)) throw NumericalError("plate '" + name_ + "': a non-positive mass eigenvalue");
+    result.frequencies.push_back(1.0 / (2.0 * pi * std::sqrt(mu)));
+    const Vector v = solver.eigenvectors().col(j);
+    result.shapes.col(i) = v / std::sqrt(v.dot(mass_ * v));  // M-normalised
+  }
+  return result;
+}
+
+double BeamModel::deflectionAt(const Vector& displacement, double s) const {
+  checkSize(displacement, "the displacement");
+  const auto [e, xi] = locate(s);
+  return hermiteShape(xi, elementLength()).dot(elementValues(displacement, e));
+}
+
+double BeamModel::rotationAt(const Vector& displacement, double s) const {
+  checkSize(displacement, "the displacement");
+  const auto [e, xi] = locate(s);
+  return hermiteSlope(xi, elementLength()).dot(elementValues(displacement, e));
+}
+
+double BeamModel::velocityAt(const Vector& velocity, double s) const {
+  checkSize(velocity, "the velocity");
+  const auto [e, xi] = locate(s);
+  return hermiteShape(xi, elementLength()).dot(elementValues(velocity, e));
+}
+
+double BeamModel::bendingMomentAt(const Vector& displacement, double s) const {
+  checkSize(displacement, "the displacement");
+  const auto [e, xi] = locate(s);
+  return bendingStiffness_ * hermiteCurvature(xi, elementLength()).dot(elementValues(displacement, e));
+}
+
+Vector BeamModel::expand(const Vector& free) const {
+  checkSize(free, "the free-dof vector");
+  Vector full = Vector::Zero(fullDofCount());
+  for (int f = 0; f < freeDofCount(); ++f) full[freeToFull_[f]] = free[f];
+  return full;
+}
+
+Vector BeamModel::restrictToFree(const Vector& full) const {
+  if (full.size() != fullDofCount()) {
+    throw std::invalid_argument("BeamModel::restrictToFree: " + std::to_string(full.size()) +
+                                " entries for " + std::to_string(fullDofCount()) + " dofs");
+  }
+  Vector free(freeDofCount());
+  for (int f = 0; f < freeDofCount(); ++f) free[f] = full[freeToFull_[f]];
+  return free;
+}
+
+double BeamModel::kineticEnergy(const Vector& velocity) const {
+  checkSize(velocity, "the velocity");
+  return 0.5 * velocity.dot(mass_ * velocity);
+}
+
+double BeamModel::strainEnergy(const Vector& displacement) const {
+  checkSize(displacement, "the displacement");
+  return 0.5 * displacement.dot(stiffness_ * displacement);
+}
+
+}  // namespace mlpgr::beam
