@@ -205,17 +205,18 @@ void FluidSolver::computeCompression() {
       compression_[i] = std::max(0.0, numberDensity(i, predicted_) / referenceDensity_ - 1.0);
 }
 
-void FluidSolver::solvePressure(double dt) {
+void FluidSolver::assemblePressure(double dt) {
   {
     ScopedTimer timer(timing_, tAssembly_);
     if (config_.schemes.densityWeight > 0.0) computeCompression();
     equation_->assemble(set_, predicted_, uStar_, boundaryVelocity_, neighbours_, active_, dx_, dt,
                         config_.schemes.densityWeight > 0.0 ? &compression_ : nullptr);
   }
-  {
-    ScopedTimer timer(timing_, tFactorisation_);
-    linearSolver_->compute(equation_->matrix());
-  }
+  ScopedTimer timer(timing_, tFactorisation_);
+  linearSolver_->compute(equation_->matrix());
+}
+
+void FluidSolver::solvePressure() {
   ScopedTimer timer(timing_, tSolve_);
   pressure_.setZero(static_cast<Eigen::Index>(set_.size()));
   for (std::size_t i = 0; i < set_.size(); ++i) pressure_[static_cast<Eigen::Index>(i)] = set_.pressure[i];
@@ -381,6 +382,12 @@ void FluidSolver::checkState(double time) const {
 }
 
 void FluidSolver::solveStep(double time, double dt) {
+  beginStep(time, dt);
+  solvePressure();
+  finishStep();
+}
+
+void FluidSolver::beginStep(double time, double dt) {
   if (!(dt > 0.0)) throw NumericalError("time step must be positive, got " + std::to_string(dt));
   const double ratio = dx_ / dt;
   if (!warnedSpacingRatio_ && (ratio < 4.0 || ratio > 7.0)) {
@@ -389,6 +396,8 @@ void FluidSolver::solveStep(double time, double dt) {
                  "converge for its waves (METHOD.md Sec. 10)");
     warnedSpacingRatio_ = true;
   }
+  stepTime_ = time;
+  stepDt_ = dt;
   predict(time, dt);
   findNeighbours(predicted_);
   {
@@ -399,15 +408,31 @@ void FluidSolver::solveStep(double time, double dt) {
     else
       stats_.surfaceParticles = set_.count(Kind::FreeSurface);
   }
-  solvePressure(dt);
-  correct(dt);
+  assemblePressure(dt);
+}
+
+void FluidSolver::refreshBoundary(particles::BoundaryMotion& motion) {
+  if (std::find(motions_.begin(), motions_.end(), &motion) == motions_.end())
+    throw std::logic_error("FluidSolver::refreshBoundary: motion '" + motion.name() + "' was not added");
+  // The motion's particles get their new end-of-step state; A keeps the positions it was built on
+  // (paper Table 1: fluid positions do not change inside the coupling iteration), B is updated.
+  // The motion sees the start-of-step normals (kept in boundaryNormal_ by moveBoundaries()).
+  set_.normal.swap(boundaryNormal_);
+  motion.move(stepTime_, stepDt_, set_, predicted_, boundaryVelocity_, boundaryNormal_);
+  set_.normal.swap(boundaryNormal_);
+  ScopedTimer timer(timing_, tAssembly_);
+  equation_->updateBoundaryRhs(set_, predicted_, uStar_, boundaryVelocity_, stepDt_);
+}
+
+void FluidSolver::finishStep() {
+  correct(stepDt_);
   interpolateVelocities();
   keepOffWalls();
   for (auto* motion : motions_) motion->accept();
   ++step_;
   stats_.assembly = equation_->stats();
   stats_.maxSpeed = maxFluidSpeed();
-  checkState(time + dt);
+  checkState(stepTime_ + stepDt_);
 }
 
 std::vector<std::string> FluidSolver::write(const std::filesystem::path& dir, double time,

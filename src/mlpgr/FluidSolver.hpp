@@ -48,6 +48,15 @@ class FluidSolver : public solvers::SolverModule {
   const particles::ParticleSet* particleSet() const override { return &set_; }
   double particleSpacing() const override { return dx_; }
 
+  /// solveStep() in the three parts the NSCP coupling iterates between (paper Table 1): beginStep
+  /// predicts, moves the boundaries, finds neighbours and the surface, assembles and factorises A;
+  /// solvePressure() solves A P = B (repeatable; refreshBoundary() changes B for a motion's new
+  /// velocities); finishStep() corrects the velocities and moves the particles.
+  void beginStep(double time, double dt);
+  void solvePressure();
+  void refreshBoundary(particles::BoundaryMotion& motion);
+  void finishStep();
+
   /// A moving boundary (wavemaker, plate) that sets its particles every step; not owned, must
   /// outlive the solver.
   void addBoundaryMotion(particles::BoundaryMotion* motion) { motions_.push_back(motion); }
@@ -67,7 +76,7 @@ class FluidSolver : public solvers::SolverModule {
   void predict(double time, double dt);
   void moveBoundaries(double time, double dt);
   void findNeighbours(const std::vector<Vec2>& positions);
-  void solvePressure(double dt);
+  void assemblePressure(double dt);
   double numberDensity(std::size_t i, const std::vector<Vec2>& positions) const;
   void computeCompression();
   void correct(double dt);
@@ -84,6 +93,7 @@ class FluidSolver : public solvers::SolverModule {
   particles::ParticleSet set_;
   double dx_ = 0.0;
   long long step_ = 0;
+  double stepTime_ = 0.0, stepDt_ = 0.0;  ///< the step begun by beginStep()
   bool warnedSpacingRatio_ = false;
   Vec2 domainMin_ = Vec2::Zero(), domainMax_ = Vec2::Zero();
 

@@ -106,7 +106,32 @@ void PressureEquation::neumannRow(std::size_t i, const particles::ParticleSet& s
   const Vec2& n = set.normal[i];
   for (std::size_t m = 0; m < w.mls.nodes.size(); ++m)
     w.coef[static_cast<std::size_t>(w.mls.local[m])] = n.x() * w.mls.dphiX[m] + n.y() * w.mls.dphiZ[m];
-  w.rhs = settings_.rho / dt * n.dot(uStar[i] - boundaryVelocity[i]);
+  w.rhs = neumannRhs(i, set, uStar, boundaryVelocity, dt);
+}
+
+double PressureEquation::neumannRhs(std::size_t i, const particles::ParticleSet& set,
+                                    const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
+                                    double dt) const {
+  return settings_.rho / dt * set.normal[i].dot(uStar[i] - boundaryVelocity[i]);
+}
+
+double PressureEquation::dummyRhs(std::size_t i, const particles::ParticleSet& set,
+                                  const std::vector<Vec2>& positions, const std::vector<Vec2>& uStar,
+                                  const std::vector<Vec2>& boundaryVelocity, double dt) const {
+  const auto p = static_cast<std::size_t>(set.parent[i]);
+  return (positions[i] - positions[p]).dot(set.normal[p]) * neumannRhs(p, set, uStar, boundaryVelocity, dt);
+}
+
+void PressureEquation::updateBoundaryRhs(const particles::ParticleSet& set,
+                                         const std::vector<Vec2>& positions, const std::vector<Vec2>& uStar,
+                                         const std::vector<Vec2>& boundaryVelocity, double dt) {
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    if (rowType_[i] == RowType::Neumann)
+      rhs_[row] = neumannRhs(i, set, uStar, boundaryVelocity, dt);
+    else if (rowType_[i] == RowType::Dummy && rowCount_[i] > 0)
+      rhs_[row] = dummyRhs(i, set, positions, uStar, boundaryVelocity, dt);
+  }
 }
 
 void PressureEquation::assemble(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
@@ -152,14 +177,11 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
           }
         rhs = w.rhs;
       } else if (type == RowType::Dummy) {
-        const auto p = static_cast<std::size_t>(set.parent[i]);
-        const Vec2& np = set.normal[p];
         col[count] = static_cast<std::int32_t>(i);
         val[count++] = 1.0;
-        col[count] = static_cast<std::int32_t>(p);
+        col[count] = static_cast<std::int32_t>(set.parent[i]);
         val[count++] = -1.0;
-        rhs = (positions[i] - positions[p]).dot(np) * settings_.rho / dt *
-              np.dot(uStar[p] - boundaryVelocity[p]);
+        rhs = dummyRhs(i, set, positions, uStar, boundaryVelocity, dt);
       }
       if (count == 0) {  // Dirichlet p = 0, or a row whose support was empty
         col[count] = static_cast<std::int32_t>(i);

@@ -57,6 +57,12 @@ class PressureEquation {
                 const particles::NeighbourList& neighbours, const std::vector<std::uint8_t>& active,
                 double dx, double dt, const std::vector<double>* compression = nullptr);
 
+  /// Recomputes B on the boundary rows (Neumann and dummy) for new boundary velocities, A kept: the
+  /// coupling iterations of a step re-solve with the same factorisation (paper Table 1).
+  void updateBoundaryRhs(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                         const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
+                         double dt);
+
   /// The discrete Laplacian (rows of inner particles without the rho/dt source) applied to a
   /// vector field, for the viscous term: lap u at inner fluid particles, zero elsewhere.
   void laplacian(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
@@ -78,6 +84,12 @@ class PressureEquation {
   void neumannRow(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                   const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
                   const particles::NeighbourList& neighbours, double dx, double dt, RowWork& work) const;
+  /// B of a Neumann row: dp/dn = rho/dt n.(u* - U^{n+1}).
+  double neumannRhs(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& uStar,
+                    const std::vector<Vec2>& boundaryVelocity, double dt) const;
+  /// B of a dummy row: p_d - p_parent = (r_d - r_p).n_p times the parent's Neumann gradient.
+  double dummyRhs(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
+                  const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity, double dt) const;
   void buildMatrix(std::size_t n);
 
   PressureEquationSettings settings_;

@@ -1,5 +1,6 @@
-// Restart equivalence of the fluid solver (issue 2): the dam break run 0 -> 0.1 s in one go and
-// split at 0.05 s (stop, then startFrom latestTime) gives the same particles at 0.1 s. Every step is
+// Restart equivalence (issues 2 and 4): the dam break run 0 -> 0.1 s in one go and split at 0.05 s
+// (stop, then startFrom latestTime) gives the same particles at 0.1 s; so does a solitary wave split
+// while the piston moves (its stroke is restored from uniform/time). Every step is
 // deterministic (per-row assembly, a direct solve, no order-dependent floating-point reduction on
 // the state), so the comparison is bitwise, with threads as without.
 #include <gtest/gtest.h>
@@ -8,23 +9,46 @@
 
 using namespace mlpgr;
 
-TEST(FluidRestart, SplitRunMatchesUninterruptedRunBitwise) {
-  testsupport::CaseRunner whole("damBreak", "restartWhole");
-  whole.set("system/controlDict", "endTime", "0.1");
+namespace {
+
+/// The solitary-wave template shortened to a 10 m tank at dx = 0.1 m (about 1,100 particles).
+void shortenSolitaryWave(testsupport::CaseRunner& c) {
+  ASSERT_EQ(c.replace("system/seedParticlesDict", "xRange  (0 40)", "xRange  (0 10)"), 1);
+  ASSERT_EQ(c.replace("system/seedParticlesDict", "(40 0) (40 1.6)", "(10 0) (10 1.6)"), 1);
+  c.set("system/seedParticlesDict", "dx", "0.1");
+  c.set("system/controlDict", "deltaT", "0.02");
+  c.set("system/controlDict", "writeInterval", "0.1");
+}
+
+void expectSplitRunMatches(const std::string& templateName, double splitTime, double endTime,
+                           void (*edit)(testsupport::CaseRunner&)) {
+  testsupport::CaseRunner whole(templateName, "restartWhole_" + templateName);
+  if (edit) edit(whole);
+  whole.set("system/controlDict", "endTime", std::to_string(endTime));
   ASSERT_EQ(whole.seedAndRun(), 0);
-  testsupport::CaseRunner split("damBreak", "restartSplit");
-  split.set("system/controlDict", "endTime", "0.05");
+  testsupport::CaseRunner split(templateName, "restartSplit_" + templateName);
+  if (edit) edit(split);
+  split.set("system/controlDict", "endTime", std::to_string(splitTime));
   ASSERT_EQ(split.seedAndRun(), 0);
-  split.set("system/controlDict", "endTime", "0.1");
+  split.set("system/controlDict", "endTime", std::to_string(endTime));
   ASSERT_EQ(split.run("mlpgrFsiFoam"), 0);
   const auto a = testsupport::CaseRunner::read(whole.times().back());
   const auto b = testsupport::CaseRunner::read(split.times().back());
-  ASSERT_NEAR(whole.times().back().time, 0.1, 1e-12);
-  ASSERT_NEAR(split.times().back().time, 0.1, 1e-12);
+  ASSERT_NEAR(whole.times().back().time, endTime, 1e-12);
+  ASSERT_NEAR(split.times().back().time, endTime, 1e-12);
   ASSERT_EQ(a.size(), b.size());
   std::size_t differing = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
     differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
                  a.pressure[i] != b.pressure[i] || a.kind[i] != b.kind[i];
   EXPECT_EQ(differing, 0u) << "particles differ after the restart";
+}
+
+}  // namespace
+
+TEST(FluidRestart, SplitRunMatchesUninterruptedRunBitwise) { expectSplitRunMatches("damBreak", 0.05, 0.1, nullptr); }
+
+TEST(FluidRestart, SolitaryWaveSplitWhileThePistonMovesMatchesBitwise) {
+  // At t = 2 s the piston is near its peak speed (the crest leaves the paddle at about 2.4 s).
+  expectSplitRunMatches("solitaryWaveFlatBed", 2.0, 2.4, &shortenSolitaryWave);
 }

@@ -46,6 +46,23 @@ class CaseRunner {
     std::ofstream(path) << s;
   }
 
+  /// Replaces every occurrence of `from` by `to` in `file` (geometry edits in seedParticlesDict);
+  /// returns the number of replacements so that a test can assert the edit happened.
+  int replace(const std::string& file, const std::string& from, const std::string& to) {
+    const auto path = dir_ / file;
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    int count = 0;
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+      s.replace(at, from.size(), to);
+      ++count;
+    }
+    std::ofstream(path) << s;
+    return count;
+  }
+
   /// Runs a program of the build in the case folder; returns its exit code. Output goes to log.<program>.
   int run(const std::string& program, const std::string& arguments = "") const {
     const std::string command = "cd '" + dir_.string() + "' && '" + std::string(MLPGR_BINARY_DIR) + "/bin/" +
