@@ -1,4 +1,10 @@
 add_subdirectory(seedParticles)
 add_subdirectory(checkCase)
+add_subdirectory(mlpgrProbes)
+add_subdirectory(sampleFreeSurface)
+add_subdirectory(mlpgrDictionaryReference)
+add_subdirectory(beamModes)
 # Post-processing scripts (Debian's /usr/bin/python3 with python3-vtk9 and python3-matplotlib).
 install(PROGRAMS plotCase/plotCase.py plotCase/gaugeStats.py DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS plotProbes/plotProbes.py DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS mlpgrRender/mlpgrRender.py DESTINATION ${CMAKE_INSTALL_BINDIR})

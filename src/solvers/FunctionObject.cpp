@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
+#include "solvers/Forces.hpp"
+#include "solvers/Probes.hpp"
 #include "solvers/RunStatistics.hpp"
+#include "solvers/WaveGauges.hpp"
 
 namespace mlpgr::solvers {
 
@@ -14,6 +17,9 @@ FunctionObjectRegistry& FunctionObjectRegistry::instance() {
   static FunctionObjectRegistry registry = [] {
     FunctionObjectRegistry r;
     r.add(runStatisticsType());
+    r.add(waveGaugesType());
+    r.add(probesType());
+    r.add(forcesType());
     return r;
   }();
   return registry;

@@ -22,3 +22,8 @@ set_tests_properties(caseInitialElevationTests PROPERTIES ENVIRONMENT "GTEST_FIL
 add_test(NAME caseInitialElevationFineTests COMMAND caseInitialElevationTests --gtest_filter=*FineSpacing*
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 set_tests_properties(caseInitialElevationFineTests PROPERTIES LABELS validation TIMEOUT 3600)
+# waveGauges, probes and forces during a run with a restart, and mlpgrProbes afterwards.
+mlpgr_test(caseProbesTests SOURCES ProbesTest.cpp DEPENDS mlpgr::particles mlpgr::casedir LABEL verification TIMEOUT 1200)
+if(_case_programs AND TARGET mlpgrProbes)
+  add_dependencies(caseProbesTests ${_case_programs} mlpgrProbes)
+endif()

@@ -165,8 +165,8 @@ TEST(Application, UnknownFunctionObjectTypeIsAnErrorWithTheValidTypes) {
   const auto r = runSolver(c);
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_TRUE(contains(r.output,
-                       "unknown function object type 'runStatistic'; valid types: runStatistics; did "
-                       "you mean 'runStatistics'?"))
+                       "unknown function object type 'runStatistic'; valid types: forces, probes, "
+                       "runStatistics, waveGauges; did you mean 'runStatistics'?"))
       << r.output;
   EXPECT_EQ(c.entries(), (std::vector<std::string>{"0", "constant", "system"}));
 }

@@ -28,3 +28,14 @@ if(TARGET checkCase)
   add_dependencies(test_checkCase checkCase)
   target_compile_definitions(test_checkCase PRIVATE CHECK_CASE="$<TARGET_FILE:checkCase>")
 endif()
+# Sampling (gauges, probes, forces), the postProcessing files and the post-processing utilities.
+mlpgr_test(test_sampling
+  SOURCES SamplingTest.cpp PostProcessingFileTest.cpp SamplingFunctionObjectTest.cpp PostProcessTest.cpp
+  DEPENDS mlpgr::solvers mlpgr::particles
+  LABEL unit)
+if(TARGET mlpgrProbes AND TARGET sampleFreeSurface)
+  add_dependencies(test_sampling mlpgrProbes sampleFreeSurface)
+  target_compile_definitions(test_sampling PRIVATE
+    MLPGR_PROBES_PROGRAM="$<TARGET_FILE:mlpgrProbes>"
+    SAMPLE_FREE_SURFACE_PROGRAM="$<TARGET_FILE:sampleFreeSurface>")
+endif()

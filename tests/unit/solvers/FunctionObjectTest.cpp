@@ -43,7 +43,8 @@ TEST(FunctionObjects, RegistryCreatesRegisteredTypesAndRejectsUnknownOnes) {
   EXPECT_EQ(objects.size(), 2u);  // a and d (d with an error for its unknown entry)
   EXPECT_TRUE(anyErrorContains(d,
                                "system/controlDict:2: unknown function object type 'runStatistcs'; valid "
-                               "types: runStatistics, testCounter; did you mean 'runStatistics'?"))
+                               "types: forces, probes, runStatistics, testCounter, waveGauges; did you mean "
+                               "'runStatistics'?"))
       << d.format();
   EXPECT_TRUE(anyErrorContains(d, "system/controlDict:3: function object 'c' has no 'type' entry"))
       << d.format();

@@ -1,0 +1,204 @@
+#include "solvers/Sampling.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/Error.hpp"
+#include "io/dictionary/KeySchema.hpp"
+#include "mlpgr/Kernels.hpp"
+
+namespace mlpgr::solvers {
+
+using particles::Kind;
+using particles::ParticleSet;
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+/// Topmost particle of one side of a gauge line.
+struct Top {
+  double x = 0.0;
+  double z = -std::numeric_limits<double>::infinity();
+  bool found = false;
+  void offer(const Vec2& r) {
+    if (found && r.y() <= z) return;
+    x = r.x();
+    z = r.y();
+    found = true;
+  }
+};
+}  // namespace
+
+namespace {
+double interpolated(const Top& left, const Top& right, double x) {
+  if (!left.found && !right.found) return nan;
+  if (!right.found) return left.z;
+  if (!left.found) return right.z;
+  const double t = (x - left.x) / (right.x - left.x);  // right.x > x >= left.x
+  return left.z + t * (right.z - left.z);
+}
+}  // namespace
+
+std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<double>& xs,
+                                      double halfWidth) {
+  std::vector<std::size_t> order(xs.size());
+  for (std::size_t g = 0; g < xs.size(); ++g) order[g] = g;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
+  std::vector<double> sorted;
+  for (std::size_t g : order) sorted.push_back(xs[g]);
+  std::vector<Top> left(xs.size()), right(xs.size());
+  const double window = halfWidth * (1.0 - 1e-9);  // a column exactly halfWidth away stays out
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (!particles::isFluid(set.kind[i])) continue;
+    const Vec2& r = set.position[i];
+    // The gauges with |x_g - x_i| < window: those in (x_i - window, x_i + window).
+    auto first = std::upper_bound(sorted.begin(), sorted.end(), r.x() - window);
+    for (auto it = first; it != sorted.end() && *it < r.x() + window; ++it) {
+      const std::size_t g = order[static_cast<std::size_t>(it - sorted.begin())];
+      if (!(std::abs(r.x() - xs[g]) < window)) continue;
+      (r.x() <= xs[g] ? left[g] : right[g]).offer(r);
+    }
+  }
+  std::vector<double> heights(xs.size());
+  for (std::size_t g = 0; g < xs.size(); ++g) heights[g] = interpolated(left[g], right[g], xs[g]);
+  return heights;
+}
+
+double surfaceElevation(const ParticleSet& set, double x, double halfWidth) {
+  return surfaceElevations(set, {x}, halfWidth).front();
+}
+
+ProbeSampler::ProbeSampler(const ParticleSet& set, double radius) : set_(set), radius_(radius) {
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw InputError("probe interpolation radius must be > 0 m (is the particle spacing known?), got " +
+                     std::to_string(radius));
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set.kind[i] == Kind::Dummy) continue;
+    points_.push_back(set.position[i]);
+    indices_.push_back(i);
+  }
+  if (!points_.empty()) cells_.build(points_, radius_);
+}
+
+namespace {
+/// Weighted sums of one probe: the linear MLS moment matrix and right-hand sides, and the
+/// Shepard sums. Coordinates are relative to the probe and scaled by the radius.
+struct ProbeSums {
+  Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhsP = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rhsUx = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rhsUz = Eigen::Vector3d::Zero();
+  double weight = 0.0;
+  double p = 0.0;
+  Vec2 U = Vec2::Zero();
+  std::size_t count = 0;
+
+  void add(double w, double sx, double sz, double pj, const Vec2& uj) {
+    const Eigen::Vector3d basis(1.0, sx, sz);
+    moment += w * basis * basis.transpose();
+    rhsP += w * pj * basis;
+    rhsUx += w * uj.x() * basis;
+    rhsUz += w * uj.y() * basis;
+    weight += w;
+    p += w * pj;
+    U += w * uj;
+    ++count;
+  }
+};
+
+/// True when the moment matrix is well enough conditioned for the linear fit.
+bool linearFitPossible(const Eigen::Matrix3d& moment) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moment, Eigen::EigenvaluesOnly);
+  const auto& values = eigen.eigenvalues();  // ascending
+  return values(2) > 0.0 && values(0) > 1e-6 * values(2);
+}
+}  // namespace
+
+ProbeValue ProbeSampler::at(const Vec2& point) const {
+  ProbeValue value;
+  if (points_.empty()) {
+    value.p = nan;
+    value.U = Vec2(nan, nan);
+    return value;
+  }
+  ProbeSums sums;
+  cells_.forEachWithin(point, radius_, [&](std::int32_t j, double dx, double dz, double d2) {
+    const double w = method::quarticSpline(std::sqrt(d2) / radius_);
+    if (!(w > 0.0)) return;
+    const std::size_t i = indices_[static_cast<std::size_t>(j)];
+    sums.add(w, dx / radius_, dz / radius_, set_.pressure[i], set_.velocity[i]);
+  });
+  value.neighbours = sums.count;
+  if (sums.count == 0) {
+    value.p = nan;
+    value.U = Vec2(nan, nan);
+    return value;
+  }
+  if (sums.count >= 3 && linearFitPossible(sums.moment)) {
+    const Eigen::LDLT<Eigen::Matrix3d> fit(sums.moment);
+    value.p = fit.solve(sums.rhsP)(0);
+    value.U = Vec2(fit.solve(sums.rhsUx)(0), fit.solve(sums.rhsUz)(0));
+    value.linear = true;
+    return value;
+  }
+  value.p = sums.p / sums.weight;
+  value.U = sums.U / sums.weight;
+  return value;
+}
+
+PatchLoad patchLoad(const ParticleSet& set, const std::vector<int>& patches, double ds,
+                    const Vec2& centreOfRotation, double pRef) {
+  PatchLoad load;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (!particles::isBoundary(set.kind[i])) continue;
+    if (std::find(patches.begin(), patches.end(), set.patch[i]) == patches.end()) continue;
+    const Vec2 f = (set.pressure[i] - pRef) * ds * set.normal[i];
+    const Vec2 arm = set.position[i] - centreOfRotation;
+    load.force += f;
+    load.moment += arm.y() * f.x() - arm.x() * f.y();
+    ++load.particles;
+  }
+  return load;
+}
+
+int findPatchOrExplain(const ParticleSet& set, const std::string& name, std::string* message) {
+  const int index = set.findPatch(name);
+  if (index >= 0 || !message) return index;
+  std::vector<std::string> names;
+  for (const auto& patch : set.patches) names.push_back(patch.name);
+  std::string valid;
+  for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+  *message = "patch '" + name + "' not found; valid patches: " + (valid.empty() ? "(none)" : valid);
+  if (const std::string near = io::nearestKey(name, names); !near.empty())
+    *message += "; did you mean '" + near + "'?";
+  return index;
+}
+
+std::vector<SurfacePoint> freeSurfaceProfile(const ParticleSet& set) {
+  std::vector<SurfacePoint> profile;
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set.kind[i] == Kind::FreeSurface)
+      profile.push_back({set.position[i].x(), set.position[i].y(), set.pressure[i]});
+  std::sort(profile.begin(), profile.end(), [](const SurfacePoint& a, const SurfacePoint& b) {
+    return a.x < b.x || (a.x == b.x && a.z < b.z);
+  });
+  return profile;
+}
+
+BoundingBox boundingBox(const ParticleSet& set) {
+  BoundingBox box;
+  for (const Vec2& r : set.position) {
+    if (!box.valid) {
+      box.lower = box.upper = r;
+      box.valid = true;
+      continue;
+    }
+    box.lower = box.lower.cwiseMin(r);
+    box.upper = box.upper.cwiseMax(r);
+  }
+  return box;
+}
+
+}  // namespace mlpgr::solvers

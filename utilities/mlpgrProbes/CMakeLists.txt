@@ -1,0 +1,1 @@
+mlpgr_executable(mlpgrProbes SOURCES main.cpp DEPENDS mlpgr::solvers)

@@ -1,0 +1,1 @@
+mlpgr_executable(sampleFreeSurface SOURCES main.cpp DEPENDS mlpgr::solvers)
