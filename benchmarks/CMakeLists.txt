@@ -1,1 +1,2 @@
 add_subdirectory(caseBenchmark)
+add_subdirectory(kernels)

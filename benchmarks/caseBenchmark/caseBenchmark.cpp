@@ -2,14 +2,29 @@
 // breakdown, on a fixed case: a 40 m x 1 m tank (the paper's Sec. 5.1 tank) at dx = 0.05 m with a
 // cosine hump of 0.1 m on the surface so the water moves (16,000 fluid particles, about 16,900 in
 // all, the size of the paper's 16,856-particle solitary-wave run), dt = 0.01 s.
-// Each step also writes particles.vtp (the "output" phase).
+// Each step also writes particles.vtp (the "output" phase). The peak resident memory of the process
+// (getrusage ru_maxrss) is printed at the end.
 // Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] [basis=linear|quadratic]
+//        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis]
+// The scaling mode runs the same tank at about N1, N2, ... particles (dx = sqrt(40 m^2 / N),
+// dt = dx / (5 m/s)), each
+// size in a child process of its own so that its peak memory is its own, without output, and fits
+// the growth exponent p of the step time ~ N^p (log-log least squares). It prints the wall and the
+// CPU time per particle-step: on a machine shared with other jobs the CPU time of a 1-thread run is
+// the steadier figure.
 // Threads: OMP_NUM_THREADS. Prints figures; asserts nothing.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/Threads.hpp"
 #include "core/Timer.hpp"
@@ -19,6 +34,10 @@ using namespace mlpgr;
 using particles::Kind;
 
 namespace {
+
+constexpr double tankLength = 40.0, tankDepth = 1.0;  // [m]
+constexpr double stepSize = 0.01;                     // dt [s]
+constexpr double scalingSpeed = 5.0;  // dx/dt of the scaling mode [m/s] (the templates' ratio)
 
 particles::ParticleSet humpTank(double length, double depth, double dx) {
   particles::ParticleSet set;
@@ -45,29 +64,47 @@ particles::ParticleSet humpTank(double length, double depth, double dx) {
   return set;
 }
 
-}  // namespace
+/// CPU time of the process so far, all threads [s].
+double cpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
-int main(int argc, char** argv) {
-  if (argc > 1 && (std::string(argv[1]) == "-help" || std::string(argv[1]) == "--help")) {
-    std::printf(
-        "Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] "
-        "[basis=linear|quadratic]\nPrints microseconds per particle-step with the breakdown; threads: "
-        "OMP_NUM_THREADS.\n");
-    return 0;
-  }
-  const int steps = argc > 1 ? std::atoi(argv[1]) : 20;
-  const std::string solverWord = argc > 2 ? argv[2] : "UMFPACK";
-  const double dx = argc > 3 ? std::atof(argv[3]) : 0.05;
-  const std::string basis = argc > 4 ? argv[4] : "linear";
+/// Peak resident memory of this process so far [MB] (Linux: ru_maxrss in KiB).
+double peakMemoryMB() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+method::FluidConfig makeConfig(const std::string& solverWord, const std::string& basis) {
   method::FluidConfig config;
   config.solution.solver.kind = linalg::solverKindFromWord(solverWord);
   if (basis == "quadratic") {
     config.schemes.basis = method::MlsBasis::Quadratic;
     config.schemes.mlsSupport = 2.6;
   }
-  method::FluidSolver solver(humpTank(40.0, 1.0, dx), dx, config);
-  const double dt = 0.01;
-  solver.solveStep(0.0, dt);  // warm-up: buffers reach their size
+  return config;
+}
+
+/// The figures of one run.
+struct RunResult {
+  std::size_t particles = 0;
+  int steps = 0;
+  double stepSeconds = 0.0;     ///< wall time per step without output [s]
+  double stepCpuSeconds = 0.0;  ///< CPU time per step, all threads [s]
+  double serialShare = 0.0;     ///< part of the step in the serial sparse LU (factorisation, solve)
+  double setupSeconds = 0.0;    ///< building the solver and the warm-up step [s]
+  double baselineMB = 0.0;      ///< peak memory before the particles were made [MB]
+  double peakMB = 0.0;          ///< peak memory at the end [MB]
+};
+
+/// The default mode: the breakdown per phase, output every step.
+int breakdownMode(int steps, const std::string& solverWord, double dx, const std::string& basis) {
+  const double baseline = peakMemoryMB();
+  method::FluidSolver solver(humpTank(tankLength, tankDepth, dx), dx, makeConfig(solverWord, basis));
+  solver.solveStep(0.0, stepSize);  // warm-up: buffers reach their size
   solver.timing().reset();
   // Output: every step writes particles.vtp (binary) into a scratch folder, as a run writing at
   // every step would; the figure is the upper bound of the output cost.
@@ -76,13 +113,14 @@ int main(int argc, char** argv) {
   const int outputPhase = solver.timing().phase("output");
   const double start = wallClockSeconds();
   for (int s = 1; s <= steps; ++s) {
-    solver.solveStep(s * dt, dt);
+    solver.solveStep(s * stepSize, stepSize);
     ScopedTimer timer(solver.timing(), outputPhase);
-    solver.write(outputDir, (s + 1) * dt, io::vtk::Format::Binary);
+    solver.write(outputDir, (s + 1) * stepSize, io::vtk::Format::Binary);
   }
   const double wall = wallClockSeconds() - start;
   std::filesystem::remove_all(outputDir);
-  const double particleSteps = static_cast<double>(steps) * static_cast<double>(solver.particleCount());
+  const double n = static_cast<double>(solver.particleCount());
+  const double particleSteps = steps * n;
   std::printf("caseBenchmark: %zu particles, %d steps, %s, %s basis, %d thread(s)\n", solver.particleCount(),
               steps, solverWord.c_str(), basis.c_str(), threadCount());
   const auto& t = solver.timing();
@@ -91,5 +129,170 @@ int main(int argc, char** argv) {
                 1e6 * t.seconds()[k] / particleSteps);
   std::printf("  %-14s %8.3f us/particle-step  (%.3f s per step)\n", "total", 1e6 * wall / particleSteps,
               wall / steps);
+  const double peak = peakMemoryMB();
+  std::printf("  peak memory    %8.1f MB (ru_maxrss), %.0f MB at start: %.2f KB/particle\n", peak, baseline,
+              1024.0 * (peak - baseline) / n);
   return 0;
+}
+
+/// The part of the timed phases spent in the factorisation and the solve (serial in UMFPACK and KLU;
+/// the other phases are OpenMP loops).
+double luShare(const TimingBreakdown& timing) {
+  double serial = 0.0;
+  for (std::size_t k = 0; k < timing.names().size(); ++k)
+    if (timing.names()[k] == "factorisation" || timing.names()[k] == "solve") serial += timing.seconds()[k];
+  return timing.total() > 0.0 ? serial / timing.total() : 0.0;
+}
+
+/// One size of the scaling mode, without output.
+RunResult timedRun(double targetParticles, int steps, const std::string& solverWord,
+                   const std::string& basis) {
+  RunResult r;
+  r.baselineMB = peakMemoryMB();
+  const double dx = std::sqrt(tankLength * tankDepth / targetParticles);
+  const double dt = dx / scalingSpeed;
+  const double setupStart = wallClockSeconds();
+  method::FluidSolver solver(humpTank(tankLength, tankDepth, dx), dx, makeConfig(solverWord, basis));
+  solver.solveStep(0.0, dt);  // warm-up: symbolic analysis, buffers reach their size
+  solver.timing().reset();
+  r.setupSeconds = wallClockSeconds() - setupStart;
+  const double start = wallClockSeconds(), cpuStart = cpuSeconds();
+  for (int s = 1; s <= steps; ++s) solver.solveStep(s * dt, dt);
+  r.stepSeconds = (wallClockSeconds() - start) / steps;
+  r.stepCpuSeconds = (cpuSeconds() - cpuStart) / steps;
+  r.serialShare = luShare(solver.timing());
+  r.particles = solver.particleCount();
+  r.steps = steps;
+  r.peakMB = peakMemoryMB();
+  return r;
+}
+
+std::vector<double> parseSizes(const std::string& text) {
+  std::vector<double> sizes;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !(value >= 100.0)) {
+      std::fprintf(stderr, "caseBenchmark: '%s' is not a particle count >= 100 in -scaling %s\n",
+                   item.c_str(), text.c_str());
+      std::exit(1);
+    }
+    sizes.push_back(value);
+  }
+  return sizes;
+}
+
+/// Runs one size in a forked child (its own peak memory); the result comes back through a pipe.
+bool runInChild(double target, int steps, const std::string& solverWord, const std::string& basis,
+                RunResult& result) {
+  int fds[2];
+  if (::pipe(fds) != 0) return false;
+  std::fflush(stdout);
+  const pid_t pid = ::fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    ::close(fds[0]);
+    try {
+      const RunResult r = timedRun(target, steps, solverWord, basis);
+      const bool ok = ::write(fds[1], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+      ::_exit(ok ? 0 : 1);
+    } catch (const std::exception& error) {
+      std::printf("%10.0f  failed after %.1f MB peak: %s\n", target, peakMemoryMB(), error.what());
+      std::fflush(stdout);
+      ::_exit(1);
+    }
+  }
+  ::close(fds[1]);
+  const bool got = ::read(fds[0], &result, sizeof result) == static_cast<ssize_t>(sizeof result);
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return got && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+/// Slope of log(y) against log(x) by least squares.
+double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+int scalingMode(const std::vector<double>& sizes, int steps, const std::string& solverWord,
+                const std::string& basis) {
+  std::printf(
+      "caseBenchmark -scaling: hump tank %g m x %g m, dt = dx / (%g m/s), %d timed steps after one warm-up, "
+      "%s, %s basis, "
+      "%d thread(s), no output\n",
+      tankLength, tankDepth, scalingSpeed, steps, solverWord.c_str(), basis.c_str(), threadCount());
+  std::printf("%10s %9s %10s %12s %12s %12s %9s %10s %12s\n", "particles", "dx [m]", "setup [s]", "step [s]",
+              "us/p-step", "cpu us/p-s", "LU share", "peak [MB]", "KB/particle");
+  std::vector<double> counts, stepTimes;
+  for (double target : sizes) {
+    RunResult r;
+    if (!runInChild(target, steps, solverWord, basis, r)) {
+      std::printf("%10.0f  failed (an error above, or killed: out of memory?); stopping\n", target);
+      break;
+    }
+    const double n = static_cast<double>(r.particles);
+    std::printf("%10zu %9.5f %10.2f %12.4f %12.3f %12.3f %9.3f %10.1f %12.3f\n", r.particles,
+                std::sqrt(tankLength * tankDepth / target), r.setupSeconds, r.stepSeconds,
+                1e6 * r.stepSeconds / n, 1e6 * r.stepCpuSeconds / n, r.serialShare, r.peakMB,
+                1024.0 * (r.peakMB - r.baselineMB) / n);
+    std::fflush(stdout);
+    counts.push_back(n);
+    stepTimes.push_back(r.stepSeconds);
+  }
+  if (counts.size() >= 2) {
+    const double p = logLogSlope(counts, stepTimes);
+    std::printf("growth exponent of the step time, t_step ~ N^p: p = %.3f (us/particle-step ~ N^%.3f)\n", p,
+                p - 1.0);
+    for (std::size_t i = 1; i < counts.size(); ++i)
+      std::printf("  %.0f -> %.0f particles: p = %.3f\n", counts[i - 1], counts[i],
+                  std::log(stepTimes[i] / stepTimes[i - 1]) / std::log(counts[i] / counts[i - 1]));
+  }
+  return counts.empty() ? 1 : 0;
+}
+
+void printUsage() {
+  std::printf(
+      "Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] "
+      "[basis=linear|quadratic]\n"
+      "       caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis]\n"
+      "Prints microseconds per particle-step with the breakdown and the peak memory; -scaling runs the\n"
+      "tank at about N1, N2, ... particles (each in a child process, no output) and fits the growth\n"
+      "exponent of the step time. Threads: OMP_NUM_THREADS.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (first == "-help" || first == "--help") {
+    printUsage();
+    return 0;
+  }
+  if (first == "-scaling" || first == "--scaling") {
+    if (argc < 3) {
+      printUsage();
+      return 1;
+    }
+    const std::vector<double> sizes = parseSizes(argv[2]);
+    const int steps = argc > 3 ? std::atoi(argv[3]) : 3;
+    return scalingMode(sizes, steps > 0 ? steps : 3, argc > 4 ? argv[4] : "UMFPACK",
+                       argc > 5 ? argv[5] : "linear");
+  }
+  const int steps = argc > 1 ? std::atoi(argv[1]) : 20;
+  const std::string solverWord = argc > 2 ? argv[2] : "UMFPACK";
+  const double dx = argc > 3 ? std::atof(argv[3]) : 0.05;
+  const std::string basis = argc > 4 ? argv[4] : "linear";
+  return breakdownMode(steps, solverWord, dx, basis);
 }

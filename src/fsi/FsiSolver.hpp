@@ -1,9 +1,13 @@
 #pragma once
 // The mlpgrFsiFoam solver module: the IMLPG_R fluid (mlpgr::method::FluidSolver) with the moving
-// boundaries a case asks for: a wavemaker (constant/waveMakerProperties) and, later, elastic plates.
-// Models that a case does not name are not built and cost nothing.
+// boundaries a case asks for: a wavemaker (constant/waveMakerProperties) and elastic plates
+// (constant/structureProperties) coupled by the NSCP iteration of paper Table 1 (relaxation from
+// system/mlpgrSolution coupling {}). Models that a case does not name are not built and cost nothing:
+// without plates a step is the fluid step alone.
 #include <memory>
 
+#include "coupling/CouplingLoop.hpp"
+#include "fsi/ElasticPlate.hpp"
 #include "mlpgr/FluidSolver.hpp"
 #include "solvers/SolverModule.hpp"
 #include "waves/WaveMaker.hpp"
@@ -17,7 +21,7 @@ class FsiSolver : public solvers::SolverModule {
   void readState(const io::Dictionary& state) override;
   double maxDeltaT(double maxCo) const override { return fluid_.maxDeltaT(maxCo); }
   double courantNumber(double dt) const override { return fluid_.courantNumber(dt); }
-  void solveStep(double time, double dt) override { fluid_.solveStep(time, dt); }
+  void solveStep(double time, double dt) override;
   std::vector<std::string> write(const std::filesystem::path& dir, double time,
                                  io::vtk::Format format) const override;
   void writeState(io::Dictionary& state) const override;
@@ -29,10 +33,21 @@ class FsiSolver : public solvers::SolverModule {
 
   const method::FluidSolver& fluid() const { return fluid_; }
   const waves::WaveMaker* waveMaker() const { return waveMaker_.get(); }
+  const std::vector<std::unique_ptr<ElasticPlate>>& plates() const { return plates_; }
+  /// The coupling iteration of the last step (empty without plates).
+  const coupling::CouplingResult& lastCoupling() const { return lastCoupling_; }
 
  private:
   method::FluidSolver fluid_;
+  void readPlates(const solvers::CaseContext& context, io::Diagnostics& diagnostics);
+  void coupledStep(double time, double dt);
+  Eigen::VectorXd structureStep(const Eigen::VectorXd& displacement, double dt);
+
   std::unique_ptr<waves::WaveMaker> waveMaker_;
+  std::vector<std::unique_ptr<ElasticPlate>> plates_;
+  std::unique_ptr<coupling::CouplingLoop> couplingLoop_;
+  coupling::CouplingResult lastCoupling_;
+  long long couplingIterations_ = 0;  ///< operator calls since the start of the run
   std::vector<io::EffectiveSetting> settings_;
   std::vector<std::shared_ptr<io::Dictionary>> dictionaries_;
 };

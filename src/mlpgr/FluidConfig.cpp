@@ -107,7 +107,10 @@ const io::DictSchema& mlpgrSolutionSchema() {
        io::integerKey("ilutFillFactor", "10", "ILUT fill factor", 1, 1000),
        io::integerKey("gmresRestart", "50", "GMRES restart length", 1, 10000),
        io::scalarKey("maxRelativeResidual", "1e-6", "-",
-                     "A pressure solve with a larger residual stops the run", 0.0, 1.0, true)}};
+                     "A pressure solve with a larger residual stops the run", 0.0, 1.0, true),
+       io::typedKey("coupling", io::KeyType::Dict, "{}", "",
+                    "Fluid-structure coupling iteration (read only when the case has plates)",
+                    "mlpgrSolution::coupling")}};
   return schema;
 }
 

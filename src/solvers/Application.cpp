@@ -5,16 +5,21 @@
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "core/Threads.hpp"
+#include "io/case/RunTime.hpp"
 #include "io/case/TimeDirectory.hpp"
+#include "particles/ParticleSet.hpp"
 #include "solvers/CaseSetup.hpp"
+#include "solvers/CostModel.hpp"
 #include "solvers/RunLoop.hpp"
 
 #ifndef MLPGR_VERSION
@@ -31,12 +36,13 @@ namespace {
 struct Options {
   fs::path caseDir = ".";
   bool help = false;
+  bool dryRun = false;
 };
 
 po::options_description optionTable() {
   po::options_description table("Options");
   table.add_options()("case", po::value<std::string>()->value_name("DIR"), "case directory (default: .)")(
-      "help", "print this usage and exit");
+      "help", "print this usage and exit")("dryRun", "read the case, print the expected cost, run nothing");
   return table;
 }
 
@@ -44,7 +50,9 @@ std::string usage(const ApplicationInfo& info) {
   return "Usage: " + info.name + " [OPTIONS]\n" + info.description +
          "\n\nOptions:\n"
          "  -case DIR   case directory (default: the current directory)\n"
-         "  -help       print this usage and exit\n";
+         "  -help       print this usage and exit\n"
+         "  -dryRun     read the case, print the particle and step counts and the expected memory and run\n"
+         "              time (measured cost model), then exit without running or writing anything\n";
 }
 
 /// OpenFOAM-style single-dash long options ("-case DIR"); "--case" works too.
@@ -74,6 +82,7 @@ std::optional<Options> parseOptions(int argc, char** argv, const ApplicationInfo
   }
   Options options;
   options.help = values.count("help") > 0;
+  options.dryRun = values.count("dryRun") > 0;
   if (values.count("case")) options.caseDir = values["case"].as<std::string>();
   return options;
 }
@@ -146,6 +155,7 @@ void printDiagnostics(const io::Diagnostics& diagnostics) {
 struct Startup {
   std::optional<fs::path> caseDir;
   int exitCode = 0;
+  bool dryRun = false;
 };
 
 Startup start(int argc, char** argv, const ApplicationInfo& info) {
@@ -161,7 +171,95 @@ Startup start(int argc, char** argv, const ApplicationInfo& info) {
     printError("case directory '" + caseDir.string() + "' does not exist");
     return {std::nullopt, 1};
   }
-  return {caseDir, 0};
+  return {caseDir, 0, options->dryRun};
+}
+
+// ---- -dryRun: the expected cost of the run, nothing run or written ----
+
+std::string formatted(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+/// "1234 (inner 700, freeSurface 100, wall 434)": the count of each kind present.
+std::string particleCounts(const SolverModule& module) {
+  std::string text = std::to_string(module.particleCount());
+  const particles::ParticleSet* set = module.particleSet();
+  if (!set) return text;
+  std::string kinds;
+  for (auto kind : {particles::Kind::Inner, particles::Kind::FreeSurface, particles::Kind::Wall,
+                    particles::Kind::Dummy, particles::Kind::Paddle, particles::Kind::Structure}) {
+    const std::size_t n = set->count(kind);
+    if (n > 0)
+      kinds += std::string(kinds.empty() ? "" : ", ") + particles::kindName(kind) + " " + std::to_string(n);
+  }
+  return kinds.empty() ? text : text + " (" + kinds + ")";
+}
+
+/// The steps and writes the time loop would take, by running io::RunTime without the physics. With
+/// adjustTimeStep the Courant limit is the one of the start state (an estimate).
+struct StepPlan {
+  long long steps = 0;
+  long long writes = 0;
+  bool bounded = true;  ///< false: the count passed the cap (no endTime: stopAt never stops)
+};
+
+StepPlan planSteps(const CaseSetup& setup) {
+  constexpr long long cap = 100'000'000;
+  StepPlan plan;
+  io::RunTime runTime(setup.control, setup.start->state);
+  const double limit = setup.control.adjustTimeStep ? setup.module->maxDeltaT(setup.control.maxCo)
+                                                    : std::numeric_limits<double>::infinity();
+  while (runTime.running()) {
+    if (plan.steps >= cap) {
+      plan.bounded = false;
+      break;
+    }
+    runTime.setDeltaT(limit);
+    runTime.advance();
+    ++plan.steps;
+    if (runTime.writeTime()) ++plan.writes;
+  }
+  return plan;
+}
+
+std::string megabytes(double bytes) { return formatted("%.1f", bytes / (1024.0 * 1024.0)) + " MB"; }
+
+void printDryRun(const CaseSetup& setup) {
+  const SolverModule& module = *setup.module;
+  const double n = static_cast<double>(module.particleCount());
+  const StepPlan plan = planSteps(setup);
+  const int threads = threadCount();
+  const double micros = microsPerParticleStep(n, threads);
+  Log::info("\nDry run (nothing is run or written):");
+  Log::info("  particles       " + particleCounts(module));
+  if (module.particleSpacing() > 0.0)
+    Log::info("  spacing dx      " + formatted("%g", module.particleSpacing()) + " m");
+  const std::string dt = formatted("%g", setup.control.deltaT) + " s";
+  const std::string span = formatted("%g", setup.start->state.time) + " s to endTime " +
+                           formatted("%g", setup.control.endTime) + " s";
+  if (!plan.bounded) {
+    Log::info("  steps           more than 1e8 (stopAt " + io::toString(setup.control.stopAt) +
+              "): no run-time estimate");
+  } else {
+    Log::info("  steps           " + std::to_string(plan.steps) +
+              (setup.control.adjustTimeStep
+                   ? "  (estimate: adjustTimeStep with the Courant limit of the start "
+                     "state; a flow that speeds up takes more)"
+                   : "  (from " + span + ", deltaT " + dt + ")"));
+    Log::info("  time dirs       " + std::to_string(plan.writes) + " written, about " +
+              megabytes(static_cast<double>(plan.writes) * timeDirectoryBytes(n)) + " on disk");
+  }
+  Log::info("  peak memory     about " + megabytes(peakMemoryBytes(n)));
+  Log::info("  cost            " + formatted("%.3g", micros) + " us/particle-step on " +
+            std::to_string(threads) + " thread(s)");
+  if (plan.bounded) {
+    const double seconds = 1e-6 * micros * n * static_cast<double>(plan.steps);
+    Log::info("  run time        about " + formatClock(seconds) + " (" + formatted("%.3g", seconds) +
+              " s) for the steps alone; writing and function objects add to it");
+  }
+  Log::info("  cost model      " + costModelSource());
 }
 
 }  // namespace
@@ -180,6 +278,11 @@ int runApplication(int argc, char** argv, const ApplicationInfo& info, SolverMod
     if (setup->control.application != info.name)
       Log::warning("controlDict names application '" + setup->control.application + "' but this is " +
                    info.name);
+    if (startup.dryRun) {  // reads only: no stale temporaries removed, nothing written
+      printSettings(*setup);
+      printDryRun(*setup);
+      return 0;
+    }
     io::cleanStaleTemporaries(*startup.caseDir);
     printSettings(*setup);
     return runTimeLoop(*setup);
@@ -202,6 +305,7 @@ int runCheckCase(int argc, char** argv, const ApplicationInfo& info, SolverModul
     if (diagnostics.hasErrors()) return 1;
     Log::info("\nThe case is consistent: no errors, " +
               std::to_string(uniqueTexts(diagnostics.warnings()).size()) + " warning(s).");
+    if (startup.dryRun) printDryRun(*setup);
     return 0;
   } catch (const std::exception& error) {
     printError(error.what());

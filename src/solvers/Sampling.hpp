@@ -15,7 +15,7 @@
 namespace mlpgr::solvers {
 
 /// Default half width of a gauge window, in particle spacings dx.
-inline constexpr double gaugeHalfWidthFactor = 1.0;
+inline constexpr double gaugeHalfWidthFactor = 1.5;
 /// Support radius of the probe interpolation, in particle spacings dx.
 inline constexpr double probeRadiusFactor = 2.1;
 

@@ -1,6 +1,7 @@
 // Restart equivalence (issues 2 and 4): the dam break run 0 -> 0.1 s in one go and split at 0.05 s
 // (stop, then startFrom latestTime) gives the same particles at 0.1 s; so does a solitary wave split
-// while the piston moves (its stroke is restored from uniform/time). Every step is
+// while the piston moves (its stroke is restored from uniform/time), and a water column on an
+// elastic plate split during the coupled iterations. Every step is
 // deterministic (per-row assembly, a direct solve, no order-dependent floating-point reduction on
 // the state), so the comparison is bitwise, with threads as without.
 #include <gtest/gtest.h>
@@ -46,7 +47,17 @@ void expectSplitRunMatches(const std::string& templateName, double splitTime, do
 
 }  // namespace
 
-TEST(FluidRestart, SplitRunMatchesUninterruptedRunBitwise) { expectSplitRunMatches("damBreak", 0.05, 0.1, nullptr); }
+TEST(FluidRestart, SplitRunMatchesUninterruptedRunBitwise) {
+  expectSplitRunMatches("damBreak", 0.05, 0.1, nullptr);
+}
+
+TEST(FluidRestart, CoupledElasticPlateSplitRunMatchesBitwise) {
+  // The beam state, the last load and the plate geometry are restored from uniform/time, so the
+  // coupling iterations after the restart repeat those of the uninterrupted run.
+  expectSplitRunMatches("hydrostaticElasticPlate", 0.05, 0.1, [](testsupport::CaseRunner& c) {
+    c.set("system/controlDict", "writeInterval", "0.05");
+  });
+}
 
 TEST(FluidRestart, SolitaryWaveSplitWhileThePistonMovesMatchesBitwise) {
   // At t = 2 s the piston is near its peak speed (the crest leaves the paddle at about 2.4 s).

@@ -209,9 +209,16 @@ TEST_P(CaseTemplateRegression, ShortRunWritesConsistentTimeDirectories) {
   EXPECT_NEAR(times.back().time, endTime, 1e-6 * endTime) << "time name has timePrecision 6 digits";
 }
 
-INSTANTIATE_TEST_SUITE_P(Templates, CaseTemplateRegression,
-                         ::testing::Values("damBreak", "hydrostaticTank", "standingWave",
-                                           "initialElevationRigidPlate"),
+/// Every folder of caseTemplates/: a new template is covered without editing this test.
+std::vector<std::string> templateNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(templatesDir))
+    if (entry.is_directory()) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Templates, CaseTemplateRegression, ::testing::ValuesIn(templateNames()),
                          [](const auto& paramInfo) { return paramInfo.param; });
 
 TEST(CaseTemplateMisspeltKey, SolverAndCheckCaseExitOneAndWriteNothing) {

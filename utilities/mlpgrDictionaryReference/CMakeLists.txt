@@ -6,7 +6,11 @@ set(MLPGR_SCHEMA_LIBRARIES
   mlpgr::casedir
   mlpgr::mlpgr
   mlpgr::solvers
-  mlpgr::seeding)
+  mlpgr::seeding
+  mlpgr::waves
+  mlpgr::beam
+  mlpgr::coupling
+  mlpgr::fsi)
 
 add_library(mlpgr_dictref STATIC SchemaSources.cpp ReferenceDocument.cpp)
 target_include_directories(mlpgr_dictref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

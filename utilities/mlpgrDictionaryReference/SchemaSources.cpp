@@ -7,11 +7,15 @@
 
 #include <algorithm>
 
+#include "beam/BeamConfig.hpp"
+#include "coupling/CouplingConfig.hpp"
+#include "fsi/PlateProbes.hpp"
 #include "io/case/CaseStart.hpp"
 #include "io/case/ControlDict.hpp"
 #include "mlpgr/FluidConfig.hpp"
 #include "seedParticles/SeedConfig.hpp"
 #include "solvers/FunctionObject.hpp"
+#include "waves/WaveMakerConfig.hpp"
 
 namespace mlpgr::dictref {
 
@@ -45,6 +49,14 @@ std::vector<const io::DictSchema*> accessorSchemas() {
       &method::mlpgrSchemesSchema(),
       &method::freeSurfaceSchema(),
       &method::mlpgrSolutionSchema(),
+      // mlpgr::coupling (the coupling {} sub-dictionary of mlpgrSolution)
+      &coupling::couplingSchema(),
+      // mlpgr::waves
+      &waves::waveMakerPropertiesSchema(),
+      // mlpgr::beam
+      &beam::structurePropertiesSchema(),
+      &beam::plateSchema(),
+      &beam::supportSchema(),
   };
   // mlpgr::seeding (registered by registerSeedParticlesSchemas)
   for (const io::DictSchema* s : seeding::seedParticlesSchemas()) schemas.push_back(s);
@@ -54,6 +66,7 @@ std::vector<const io::DictSchema*> accessorSchemas() {
 }  // namespace
 
 SchemaSet collectSchemas() {
+  fsi::registerPlateProbes();  // mlpgr::fsi registers its function object when the solver is made
   SchemaSet set;
   for (const io::DictSchema* s : accessorSchemas()) set.add(s);
   for (const io::DictSchema* s : io::SchemaRegistry::instance().all()) set.add(s);

@@ -76,10 +76,11 @@ def splitUnit(token):
 
 
 def describedQuantity(headerLines):
-  """(quantity with its unit, unit) of the description line '# <name>: <quantity> [unit] ...':
+  """(quantity with its unit, unit) of the description line '# <name>: <quantity> [unit] ...' or
+  '# <type> '<name>': <quantity> [unit] ...' (the function objects' first line):
   ('free-surface elevation [m]', 'm'); ('', '') when there is none."""
   for line in headerLines:
-    match = re.match(r"#\s*[\w.-]+\s*:\s*(.*)$", line)
+    match = re.match(r"#\s*[\w.-]+(?:\s+'[^']*')?\s*:\s*(.*)$", line)
     if not match:
       continue
     text = match.group(1)

@@ -24,7 +24,10 @@ std::optional<TimeDirectory> selectStartDirectory(const fs::path& caseDir, const
   const auto times = listTimeDirectories(caseDir);
   if (times.empty()) {
     diagnostics.error(positionOf(controlDict, "startFrom"),
-                      "no time directory in case " + caseDir.string() + " (expected at least 0/)");
+                      "no time directory in case " + caseDir.string() + " (expected at least 0/" +
+                          (fs::exists(caseDir / "system" / "seedParticlesDict")
+                               ? "; run seedParticles first to write 0/particles.vtp)"
+                               : ")"));
     return std::nullopt;
   }
   switch (config.startFrom) {

@@ -30,13 +30,5 @@ target_compile_definitions(test_errorMessages PRIVATE
   SEED_PARTICLES_PROGRAM="$<TARGET_FILE:seedParticles>"
   MLPGR_FSI_FOAM_PROGRAM="$<TARGET_FILE:mlpgrFsiFoam>")
 
-# The same check on the README's copy of the table, once the README has one.
-file(READ ${PROJECT_SOURCE_DIR}/README.md readme)
-string(FIND "${readme}" "<!-- error-table-begin -->" readmeTable)
-if(NOT readmeTable EQUAL -1)
-  add_test(NAME test_errorMessages_readme COMMAND test_errorMessages WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  set_tests_properties(test_errorMessages_readme PROPERTIES LABELS unit TIMEOUT 600
-    ENVIRONMENT MLPGR_ERROR_TABLE=${PROJECT_SOURCE_DIR}/README.md)
-endif()
-# Re-run CMake when the README changes, so that the test above appears with the table.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+# The table lives in the README (between <!-- error-table-begin --> and <!-- error-table-end -->).
+set_tests_properties(test_errorMessages PROPERTIES ENVIRONMENT MLPGR_ERROR_TABLE=${PROJECT_SOURCE_DIR}/README.md)

@@ -1,4 +1,4 @@
-// Every row of the error table (doc/errorMessages.md, or the file named by the environment variable
+// Every row of the error table (README.md, or the file named by the environment variable
 // MLPGR_ERROR_TABLE, e.g. a README with <!-- error-table-begin/end --> markers): the broken case it
 // describes, made from caseTemplates/damBreak, makes its program exit non-zero and print the
 // message of the table verbatim (paths case-relative). So the table cannot drift from the programs.
@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 std::string tableFile() {
   const char* file = std::getenv("MLPGR_ERROR_TABLE");
-  return file && *file ? file : MLPGR_SOURCE_DIR "/doc/errorMessages.md";
+  return file && *file ? file : MLPGR_SOURCE_DIR "/README.md";
 }
 
 std::string readText(const fs::path& file) {

@@ -39,3 +39,18 @@ if(TARGET mlpgrProbes AND TARGET sampleFreeSurface)
     MLPGR_PROBES_PROGRAM="$<TARGET_FILE:mlpgrProbes>"
     SAMPLE_FREE_SURFACE_PROGRAM="$<TARGET_FILE:sampleFreeSurface>")
 endif()
+# The dry-run cost model, and mlpgrFsiFoam -dryRun and checkCase -dryRun on a copy of the damBreak template.
+if(TARGET mlpgrFsiFoam AND TARGET seedParticles AND TARGET checkCase)
+  mlpgr_test(test_dryRun
+    SOURCES DryRunTest.cpp CostModelTest.cpp
+    DEPENDS mlpgr::solvers mlpgr::particles mlpgr::casedir
+    LABEL unit)
+  add_dependencies(test_dryRun mlpgrFsiFoam seedParticles checkCase)
+endif()
+# utilities/mlpgrStudy/mlpgrStudy.py (Debian's /usr/bin/python3) on two coarse damBreak runs.
+if(TARGET mlpgrFsiFoam AND TARGET seedParticles)
+  mlpgr_test(test_mlpgrStudy
+    SOURCES MlpgrStudyTest.cpp
+    LABEL unit)
+  add_dependencies(test_mlpgrStudy mlpgrFsiFoam seedParticles)
+endif()

@@ -1,0 +1,223 @@
+#include "fsi/ElasticPlate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "io/dictionary/KeySchema.hpp"
+#include "solvers/Sampling.hpp"
+
+namespace mlpgr::fsi {
+
+using particles::Kind;
+
+namespace {
+
+int structurePatch(const beam::PlateConfig& config, const particles::ParticleSet& set) {
+  std::vector<std::string> valid;
+  for (const auto& p : set.patches)
+    if (p.kind == Kind::Structure) valid.push_back(p.name);
+  const int index = set.findPatch(config.patch);
+  if (index >= 0 && set.patches[static_cast<std::size_t>(index)].kind == Kind::Structure) return index;
+  std::string list;
+  for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+  std::string message =
+      "constant/structureProperties: plate '" + config.name + "': patch '" + config.patch + "' " +
+      (index < 0 ? "does not exist" : "is not a structure patch (seed it with kind structure)") +
+      "; structure patches of the case: " + (list.empty() ? "(none)" : list);
+  if (const std::string near = io::nearestKey(config.patch, valid); index < 0 && !near.empty())
+    message += "; did you mean '" + near + "'?";
+  throw InputError(message);
+}
+
+Vec2 rotated(const Vec2& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+std::string numbers(const std::vector<double>& values) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "(";
+  for (std::size_t i = 0; i < values.size(); ++i) s << (i ? " " : "") << values[i];
+  s << ")";
+  return s.str();
+}
+
+std::vector<double> readNumbers(const io::Dictionary& state, const std::string& key, std::size_t size) {
+  const io::Entry* e = state.findEntry(key);
+  if (!e || e->tokens.size() != 1 || !e->tokens.front().isList())
+    throw InputError("uniform/time: no list '" + key + "'; the run was written without this plate");
+  e->used = true;
+  std::vector<double> out;
+  for (const auto& v : e->tokens.front().items()) out.push_back(v.asNumber());
+  if (size > 0 && out.size() != size)
+    throw InputError("uniform/time: '" + key + "' has " + std::to_string(out.size()) + " values, expected " +
+                     std::to_string(size) + " (the case changed since it was written)");
+  return out;
+}
+
+Eigen::VectorXd toVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+std::vector<double> toStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+}  // namespace
+
+ElasticPlate::ElasticPlate(const beam::PlateConfig& config, const particles::ParticleSet& set, double spacing,
+                           double rho, const Vec2& gravity)
+    : config_(config),
+      model_(beam::makeBeamModel(config, spacing)),
+      integrator_(model_, config.alpha),
+      tangent_(config.direction.normalized()),
+      lateral_(-tangent_.y(), tangent_.x()),
+      spacing_(spacing) {
+  const int patch = structurePatch(config, set);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set.patch[i] != patch) continue;
+    const Vec2 d = set.position[i] - config.base;
+    const double s = d.dot(tangent_);
+    if (s < -spacing || s > config.length + spacing)
+      throw InputError("constant/structureProperties: plate '" + config.name + "': particle " +
+                       std::to_string(set.id[i]) + " of patch '" + config.patch +
+                       "' lies at s = " + std::to_string(s) + " m, off the plate [0, " +
+                       std::to_string(config.length) + "] m (check base, direction and length)");
+    members_.push_back(i);
+    arc_.push_back(s);
+    offset_.push_back(d.dot(lateral_));
+    referenceNormal_.push_back(set.normal[i]);
+    // Hydrostatic pressure of the initial (still or elevated) water column above the particle.
+    const double top = solvers::surfaceElevation(set, set.position[i].x(), 1.5 * spacing);
+    const double depth = std::isfinite(top) ? std::max(0.0, top - set.position[i].y()) : 0.0;
+    referencePressure_.push_back(rho * gravity.norm() * depth);
+  }
+  if (members_.empty())
+    throw InputError("constant/structureProperties: plate '" + config.name + "': patch '" + config.patch +
+                     "' has no particles");
+  const double weight = model_.massPerLength() * gravity.dot(lateral_);
+  weightLoad_ = model_.loadFromFunction([weight](double) { return weight; });
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofCount());
+  trialDisplacement_ = trialVelocity_ = zero;
+  // A fresh start: the water is at rest with the hydrostatic pressure the seeding does not store.
+  particles::ParticleSet initial = set;
+  for (std::size_t m = 0; m < members_.size(); ++m) initial.pressure[members_[m]] = referencePressure_[m];
+  oldLoad_ = newLoad_ = pressureLoad(initial);
+  integrator_.initialise(zero, zero, oldLoad_);
+}
+
+Eigen::VectorXd ElasticPlate::pressureLoad(const particles::ParticleSet& set) const {
+  std::vector<double> s, q, ds;
+  const bool dynamic = config_.load == beam::LoadKind::DynamicPressure;
+  for (std::size_t m = 0; m < members_.size(); ++m) {
+    const std::size_t i = members_[m];
+    if (set.kind[i] != Kind::Structure) continue;
+    // The fluid pushes along its outward normal (into the plate); its share along e_n loads the beam.
+    const double p = set.pressure[i] - (dynamic ? referencePressure_[m] : 0.0);
+    s.push_back(std::clamp(arc_[m], 0.0, config_.length));
+    q.push_back(p * set.normal[i].dot(lateral_));
+    ds.push_back(spacing_);
+  }
+  return model_.loadFromPointPressures(s, q, ds) + weightLoad_;
+}
+
+Eigen::VectorXd ElasticPlate::predictor(double dt) const {
+  const auto& st = integrator_.state();
+  return st.displacement + dt * st.velocity + 0.5 * dt * dt * st.acceleration;
+}
+
+void ElasticPlate::setTrial(const Eigen::VectorXd& displacement, double dt) {
+  const auto& st = integrator_.state();
+  const double beta = integrator_.beta(), gamma = integrator_.gamma();
+  trialDisplacement_ = displacement;
+  trialVelocity_ = gamma / (beta * dt) * (displacement - st.displacement) +
+                   (1.0 - gamma / beta) * st.velocity + dt * (1.0 - gamma / (2.0 * beta)) * st.acceleration;
+}
+
+Eigen::VectorXd ElasticPlate::structureStep(const particles::ParticleSet& set, double dt) {
+  newLoad_ = pressureLoad(set);
+  const beam::BeamState next = integrator_.step(dt, newLoad_, oldLoad_);
+  trialDisplacement_ = next.displacement;
+  trialVelocity_ = next.velocity;
+  return trialDisplacement_;
+}
+
+void ElasticPlate::move(double, double, const particles::ParticleSet&, std::vector<Vec2>& position,
+                        std::vector<Vec2>& velocity, std::vector<Vec2>& normal) {
+  for (std::size_t m = 0; m < members_.size(); ++m) {
+    const std::size_t i = members_[m];
+    const double s = std::clamp(arc_[m], 0.0, config_.length);
+    const double w = model_.deflectionAt(trialDisplacement_, s);
+    position[i] = config_.base + arc_[m] * tangent_ + (offset_[m] + w) * lateral_;
+    velocity[i] = model_.velocityAt(trialVelocity_, s) * lateral_;
+    normal[i] = rotated(referenceNormal_[m], std::atan(model_.rotationAt(trialDisplacement_, s)));
+  }
+}
+
+void ElasticPlate::accept() {
+  integrator_.commit();
+  oldLoad_ = newLoad_;
+}
+
+double ElasticPlate::deflectionAt(double s) const {
+  return model_.deflectionAt(integrator_.state().displacement, std::clamp(s, 0.0, config_.length));
+}
+
+std::string ElasticPlate::writeVtp(const std::filesystem::path& dir, io::vtk::Format format) const {
+  const auto& st = integrator_.state();
+  const int samples = 4 * model_.elementCount();
+  io::vtk::PolyData data;
+  std::vector<double> deflection, speed, moment;
+  std::vector<std::int64_t> line;
+  for (int k = 0; k <= samples; ++k) {
+    const double s = config_.length * k / samples;
+    const double w = model_.deflectionAt(st.displacement, s);
+    data.points.push_back(config_.base + s * tangent_ + w * lateral_);
+    deflection.push_back(w);
+    speed.push_back(model_.velocityAt(st.velocity, s));
+    moment.push_back(model_.bendingMomentAt(st.displacement, s));
+    line.push_back(k);
+  }
+  data.scalars["deflection"] = deflection;
+  data.scalars["velocity"] = speed;
+  data.scalars["bendingMoment"] = moment;
+  data.lines.push_back(line);
+  const std::string name = "structure_" + config_.name + ".vtp";
+  io::vtk::writeVtp(dir / name, data, format);
+  return name;
+}
+
+void ElasticPlate::writeState(io::Dictionary& state) const {
+  state.setValue(key("beamState"), numbers(integrator_.stateVector()));
+  state.setValue(key("load"), numbers(toStd(oldLoad_)));
+  state.setValue(key("arc"), numbers(arc_));
+  state.setValue(key("offset"), numbers(offset_));
+  state.setValue(key("referencePressure"), numbers(referencePressure_));
+  std::vector<double> normals;
+  for (const Vec2& n : referenceNormal_) normals.insert(normals.end(), {n.x(), n.y()});
+  state.setValue(key("referenceNormal"), numbers(normals));
+}
+
+void ElasticPlate::readState(const io::Dictionary& state) {
+  const std::size_t n = members_.size();
+  integrator_.setStateVector(readNumbers(state, key("beamState"), 3 * static_cast<std::size_t>(dofCount())));
+  oldLoad_ = newLoad_ = toVector(readNumbers(state, key("load"), static_cast<std::size_t>(dofCount())));
+  arc_ = readNumbers(state, key("arc"), n);
+  offset_ = readNumbers(state, key("offset"), n);
+  referencePressure_ = readNumbers(state, key("referencePressure"), n);
+  const auto normals = readNumbers(state, key("referenceNormal"), 2 * n);
+  for (std::size_t m = 0; m < n; ++m) referenceNormal_[m] = Vec2(normals[2 * m], normals[2 * m + 1]);
+  trialDisplacement_ = integrator_.state().displacement;
+  trialVelocity_ = integrator_.state().velocity;
+}
+
+std::string ElasticPlate::report() const {
+  std::ostringstream s;
+  s.precision(5);
+  s << "plate '" << config_.name << "': w(L/2) = " << deflectionAt(0.5 * config_.length)
+    << " m, w(L) = " << deflectionAt(config_.length) << " m";
+  return s.str();
+}
+
+}  // namespace mlpgr::fsi

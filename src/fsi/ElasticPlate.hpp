@@ -1,0 +1,79 @@
+#pragma once
+// An elastic plate of constant/structureProperties coupled to the fluid (METHOD.md Sec. 9, paper
+// Eqs. 24-25 and Table 1): an Euler-Bernoulli beam (mlpgr::beam) along s from `base` in `direction`,
+// deflecting by w(s) along e_n = direction turned +90 degrees, and the structure particles of its
+// patch moved with it. Positions [m], velocities [m/s], pressure [Pa], loads [Pa = N/m per metre].
+//
+// Per coupling iteration: setTrial(D) gives the particles the end-of-step state of the interface
+// displacement D (velocity from the Newmark relation of the HHT scheme); structureStep() turns the
+// fluid pressure on the patch into the consistent beam load (net pressure along e_n, minus the
+// initial hydrostatic pressure for `load dynamicPressure`, plus the plate's weight rho_s t g.e_n)
+// and returns the beam's new D~.
+#include <Eigen/Core>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "beam/BeamConfig.hpp"
+#include "beam/BeamModel.hpp"
+#include "beam/HhtIntegrator.hpp"
+#include "io/dictionary/Dictionary.hpp"
+#include "io/vtk/VtkPolyData.hpp"
+#include "particles/BoundaryMotion.hpp"
+
+namespace mlpgr::fsi {
+
+class ElasticPlate : public particles::BoundaryMotion {
+ public:
+  /// Finds the patch's structure particles and their arc positions s; throws InputError if the patch
+  /// is missing, is not a structure patch, or its particles lie off the plate.
+  ElasticPlate(const beam::PlateConfig& config, const particles::ParticleSet& set, double spacing, double rho,
+               const Vec2& gravity);
+
+  std::string name() const override { return "plate '" + config_.name + "'"; }
+  void move(double time, double dt, const particles::ParticleSet& set, std::vector<Vec2>& position,
+            std::vector<Vec2>& velocity, std::vector<Vec2>& normal) override;
+  void accept() override;
+
+  /// Interface unknowns: the beam's free dofs.
+  int dofCount() const { return integrator_.dofCount(); }
+  /// Predictor D_0 = u + dt v + dt^2/2 a from the committed state (Table 1, step 1).
+  Eigen::VectorXd predictor(double dt) const;
+  /// The particles follow displacement D at the end of the step, with the HHT-consistent velocity.
+  void setTrial(const Eigen::VectorXd& displacement, double dt);
+  /// Beam step from the committed state under the pressure of `set`; leaves the particles' trial
+  /// state at the result and returns its displacement D~.
+  Eigen::VectorXd structureStep(const particles::ParticleSet& set, double dt);
+  /// Load at the start (HHT needs f at t_n): the committed state's pressure load.
+  void initialiseLoad(const particles::ParticleSet& set);
+
+  /// structure_<name>.vtp: the deflected mid-line with deflection, velocity, bending moment, load.
+  std::string writeVtp(const std::filesystem::path& dir, io::vtk::Format format) const;
+  void writeState(io::Dictionary& state) const;
+  void readState(const io::Dictionary& state);
+  std::string report() const;
+
+  const beam::PlateConfig& config() const { return config_; }
+  const beam::BeamModel& model() const { return model_; }
+  /// Committed deflection w(s) [m] at arc position s [m].
+  double deflectionAt(double s) const;
+
+ private:
+  Eigen::VectorXd pressureLoad(const particles::ParticleSet& set) const;
+  std::string key(const std::string& what) const { return "plate_" + config_.name + "_" + what; }
+
+  beam::PlateConfig config_;
+  beam::BeamModel model_;
+  beam::HhtIntegrator integrator_;
+  Vec2 tangent_, lateral_;                 ///< direction and e_n
+  std::vector<std::size_t> members_;       ///< structure particles of the patch (and dummies)
+  std::vector<double> arc_, offset_;       ///< s and the undeflected lateral offset per member
+  std::vector<Vec2> referenceNormal_;      ///< undeflected outward normal per member
+  std::vector<double> referencePressure_;  ///< initial hydrostatic pressure (dynamic load)
+  double spacing_;
+  Eigen::VectorXd weightLoad_;  ///< rho_s t g.e_n, consistent
+  Eigen::VectorXd trialDisplacement_, trialVelocity_, oldLoad_, newLoad_;
+};
+
+}  // namespace mlpgr::fsi

@@ -1,0 +1,71 @@
+// Elastic plates coupled to the fluid (issue 5), on the hydrostaticElasticPlate template: a 2 m
+// water column on an aluminium plate clamped at both ends (Fourey et al. 2017). The steady
+// deflection is the static beam solution under the water and the plate's weight,
+// w(s) = q s^2 (L - s)^2 / (24 D), q = rho g H + rho_s t g, D = E t^3 / (12 (1 - nu^2)).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "../support/CaseRunner.hpp"
+
+using namespace mlpgr;
+
+namespace {
+
+/// Rows (time, values...) of a postProcessing .dat file, header lines skipped.
+std::vector<std::vector<double>> readColumns(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::vector<double> row;
+    for (double v; s >> v;) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double staticDeflection(double s) {
+  const double L = 1.0, t = 0.05, E = 67.5e9, nu = 0.34, rhoS = 2700.0, g = 9.81, H = 2.0;
+  const double q = 1000.0 * g * H + rhoS * t * g;
+  const double D = E * t * t * t / (12.0 * (1.0 - nu * nu));
+  return q * s * s * (L - s) * (L - s) / (24.0 * D);
+}
+
+}  // namespace
+
+TEST(ElasticPlate, HydrostaticColumnGivesTheStaticBeamDeflection) {
+  testsupport::CaseRunner c("hydrostaticElasticPlate", "hydrostaticElasticPlate");
+  c.set("system/controlDict", "endTime", "1");
+  ASSERT_EQ(c.seedAndRun(), 0) << "see " << (c.dir() / "log.mlpgrFsiFoam");
+  const auto rows = readColumns(c.dir() / "postProcessing" / "plateDeflection" / "0" / "deflection.dat");
+  ASSERT_GT(rows.size(), 90u);
+  // Mean over the last half second: the first-step pressure jump rings the plate for a few steps
+  // (HHT alpha = -0.1 damps it), after which the deflection is steady.
+  double mid = 0.0, quarter = 0.0;
+  int n = 0;
+  for (const auto& r : rows)
+    if (r[0] >= 0.5) {
+      mid += r[1];
+      quarter += r[2];
+      ++n;
+    }
+  mid /= n;
+  quarter /= n;
+  const double expectedMid = staticDeflection(0.5), expectedQuarter = staticDeflection(0.25);
+  std::printf(
+      "hydrostaticElasticPlate: w(L/2) = %.5g m (static %.5g m, %+.2f %%), w(L/4) = %.5g m (%.5g m)\n", -mid,
+      expectedMid, 100.0 * (-mid / expectedMid - 1.0), -quarter, expectedQuarter);
+  EXPECT_NEAR(expectedMid, 6.86e-5, 0.005e-5);  // the reference figure of CASES.md
+  // Issue bound 5 %; the bed pressure is within 0.1 % of rho g H (hydrostatic test), so 1 % holds.
+  EXPECT_NEAR(-mid, expectedMid, 0.01 * expectedMid);
+  EXPECT_NEAR(-quarter, expectedQuarter, 0.01 * expectedQuarter);
+  // Every step converged (a step that does not stops the run), in a few iterations.
+  std::ifstream log(c.dir() / "log.mlpgrFsiFoam");
+  std::stringstream text;
+  text << log.rdbuf();
+  EXPECT_NE(text.str().find("coupling (aitken): "), std::string::npos);
+}

@@ -1,0 +1,58 @@
+// The dry-run cost model (src/solvers/CostModel.cpp) against its own measured samples: at a sample's
+// particle count and one thread it returns the sample (the interpolation passes through its nodes),
+// between two samples it lies between them, more threads never cost more and never less than the
+// serial (LU) share, and the memory grows with N. The samples are the measured data; the tests check
+// that the model reads them as documented.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "solvers/CostModel.hpp"
+
+namespace {
+
+using namespace mlpgr::solvers;
+
+TEST(CostModel, OneThreadReproducesTheSamples) {
+  ASSERT_GE(costSamples().size(), 2u);
+  for (const CostSample& s : costSamples()) {
+    EXPECT_NEAR(microsPerParticleStep(s.particles, 1), s.microsOneThread, 1e-9 * s.microsOneThread);
+    EXPECT_NEAR(peakMemoryBytes(s.particles) / (1024.0 * 1024.0), s.peakMB, 1e-6 * s.peakMB);
+  }
+}
+
+TEST(CostModel, BetweenTwoSamplesTheCostLiesBetweenThem) {
+  const auto& s = costSamples();
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    const double middle = std::sqrt(s[k - 1].particles * s[k].particles);
+    const double c = microsPerParticleStep(middle, 1);
+    EXPECT_GE(c, std::min(s[k - 1].microsOneThread, s[k].microsOneThread) - 1e-12);
+    EXPECT_LE(c, std::max(s[k - 1].microsOneThread, s[k].microsOneThread) + 1e-12);
+  }
+}
+
+TEST(CostModel, ThreadsFollowAmdahlsLawWithTheLuShare) {
+  for (const CostSample& s : costSamples()) {
+    const double one = microsPerParticleStep(s.particles, 1);
+    const double two = microsPerParticleStep(s.particles, 2);
+    EXPECT_NEAR(two, one * (s.luShare + (1.0 - s.luShare) / 2.0), 1e-9 * one);
+    EXPECT_LE(microsPerParticleStep(s.particles, 64), two);
+    EXPECT_GE(microsPerParticleStep(s.particles, 64), s.luShare * one);
+  }
+  // Zero or negative thread counts are read as one thread.
+  EXPECT_EQ(microsPerParticleStep(1e4, 0), microsPerParticleStep(1e4, 1));
+}
+
+TEST(CostModel, MemoryAndOutputGrowWithTheParticleCount) {
+  double previousMemory = 0.0, previousFile = 0.0;
+  for (double n : {1e2, 1e3, 1e4, 1e5, 1e6, 1e7}) {
+    EXPECT_GT(peakMemoryBytes(n), previousMemory) << n;
+    EXPECT_GT(timeDirectoryBytes(n), previousFile) << n;
+    previousMemory = peakMemoryBytes(n);
+    previousFile = timeDirectoryBytes(n);
+  }
+  EXPECT_FALSE(costModelSource().empty());
+}
+
+}  // namespace

@@ -1,0 +1,91 @@
+// mlpgrFsiFoam -dryRun (and checkCase -dryRun) on a copy of caseTemplates/damBreak: the printed
+// particle count must equal the total seedParticles reported, the step count must equal
+// (endTime - startTime) / deltaT, and the case folder must be left exactly as it was (no time
+// directory, no file added or changed). The references are independent of the cost model: the
+// seeding log and the controlDict values set here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "../../support/CaseRunner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mlpgr::testsupport::CaseRunner;
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The number after the last match of `pattern` (one capture group) in `text`, or -1.
+long long lastNumber(const std::string& text, const std::string& pattern) {
+  const std::regex re(pattern);
+  long long value = -1;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
+    value = std::stoll((*it)[1].str());
+  return value;
+}
+
+/// Every file under `dir` with its size and modification time (logs of the programs excluded).
+std::map<std::string, std::pair<std::uintmax_t, fs::file_time_type>> snapshot(const fs::path& dir) {
+  std::map<std::string, std::pair<std::uintmax_t, fs::file_time_type>> files;
+  for (const auto& item : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(item.path(), dir).generic_string();
+    if (name.starts_with("log.")) continue;
+    files[name] = {item.is_regular_file() ? item.file_size() : 0, item.last_write_time()};
+  }
+  return files;
+}
+
+class DryRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // 0.3 s in steps of 0.002 s: 150 steps, an exact count that differs from the template's.
+    runner_.set("system/controlDict", "endTime", "0.3");
+    runner_.set("system/controlDict", "deltaT", "0.002");
+    ASSERT_EQ(runner_.run("seedParticles"), 0) << "see " << runner_.dir() / "log.seedParticles";
+    seeded_ = lastNumber(readText(runner_.dir() / "log.seedParticles"), R"(\n\s*total\s+(\d+)\s*\n)");
+    ASSERT_GT(seeded_, 0) << "no 'total N' line in log.seedParticles";
+  }
+
+  CaseRunner runner_{"damBreak", "dryRunDamBreak"};
+  long long seeded_ = 0;
+  const long long expectedSteps_ = std::lround(0.3 / 0.002);
+};
+
+TEST_F(DryRun, SolverPrintsSeededParticlesAndStepsAndWritesNothing) {
+  const auto before = snapshot(runner_.dir());
+  ASSERT_EQ(runner_.run("mlpgrFsiFoam", "-dryRun"), 0) << "see " << runner_.dir() / "log.mlpgrFsiFoam";
+  const std::string log = readText(runner_.dir() / "log.mlpgrFsiFoam");
+  EXPECT_EQ(lastNumber(log, R"(\n\s*particles\s+(\d+))"), seeded_) << log;
+  EXPECT_EQ(lastNumber(log, R"(\n\s*steps\s+(\d+))"), expectedSteps_) << log;
+  EXPECT_NE(log.find("peak memory"), std::string::npos);
+  EXPECT_NE(log.find("run time"), std::string::npos);
+  EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << "the dry run ran the loop";
+  EXPECT_EQ(runner_.times().size(), 1u) << "a time directory besides 0 was written";
+  EXPECT_EQ(snapshot(runner_.dir()), before) << "the dry run added or changed a file in the case";
+}
+
+TEST_F(DryRun, CheckCaseAcceptsDryRunToo) {
+  const auto before = snapshot(runner_.dir());
+  ASSERT_EQ(runner_.run("checkCase", "-dryRun"), 0) << "see " << runner_.dir() / "log.checkCase";
+  const std::string log = readText(runner_.dir() / "log.checkCase");
+  EXPECT_EQ(lastNumber(log, R"(\n\s*particles\s+(\d+))"), seeded_) << log;
+  EXPECT_EQ(lastNumber(log, R"(\n\s*steps\s+(\d+))"), expectedSteps_) << log;
+  EXPECT_EQ(snapshot(runner_.dir()), before);
+}
+
+TEST_F(DryRun, HelpListsTheOption) {
+  ASSERT_EQ(runner_.run("mlpgrFsiFoam", "-help"), 0);
+  EXPECT_NE(readText(runner_.dir() / "log.mlpgrFsiFoam").find("-dryRun"), std::string::npos);
+}
+
+}  // namespace
