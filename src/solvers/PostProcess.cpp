@@ -69,6 +69,24 @@ void printWarnings(const io::Diagnostics& diagnostics) {
   for (const auto& warning : diagnostics.warnings()) Log::warning(warning.text);
 }
 
+/// The entries of `functions` whose type this program knows; the others (types of another module,
+/// such as plateProbes of the FSI solver, which need its state) are skipped with a log line.
+io::Dictionary knownFunctions(const io::Dictionary& functions) {
+  io::Dictionary known(functions.name(), functions.position());
+  for (const io::Entry& entry : functions.entries()) {
+    const io::Dictionary* dict = entry.isDict() ? &entry.tokens.front().asDict() : nullptr;
+    const io::Entry* type = dict ? dict->findEntry("type") : nullptr;
+    if (type && type->tokens.size() == 1 && type->tokens.front().isWord() &&
+        !FunctionObjectRegistry::instance().find(type->tokens.front().text())) {
+      Log::info("Skipping function object '" + entry.key + "' (type " + type->tokens.front().text() +
+                "): it needs the solver's state and is computed only during a run");
+      continue;
+    }
+    known.set(entry);
+  }
+  return known;
+}
+
 std::vector<fs::path> writtenFiles(const std::vector<SamplingFunctionObject*>& samplers) {
   std::vector<fs::path> files;
   for (const auto* sampler : samplers)
@@ -89,7 +107,8 @@ std::vector<fs::path> runProbes(const PostProcessOptions& options) {
   const FunctionObjectContext context{options.caseDir, times.front().name, times.front().time, &control,
                                       &module};
   io::Diagnostics diagnostics;
-  auto objects = createFunctionObjects(source.functions, context, diagnostics);
+  const io::Dictionary functions = knownFunctions(*source.functions);
+  auto objects = createFunctionObjects(&functions, context, diagnostics);
   printWarnings(diagnostics);
   if (diagnostics.hasErrors()) throw InputError(diagnostics.format());
 

@@ -17,7 +17,7 @@ using particles::ParticleSet;
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-/// Topmost particle of one side of a gauge line.
+/// Topmost fluid particle of one side of a gauge line.
 struct Top {
   double x = 0.0;
   double z = -std::numeric_limits<double>::infinity();
@@ -32,10 +32,13 @@ struct Top {
 }  // namespace
 
 namespace {
-double interpolated(const Top& left, const Top& right, double x) {
+double interpolated(const Top& left, const Top& right, double x, double halfWidth) {
   if (!left.found && !right.found) return nan;
   if (!right.found) return left.z;
   if (!left.found) return right.z;
+  // A side whose top lies far below the other's is not at the surface (the surface column of that
+  // side is just outside the window and an interior particle drifted in): take the higher top.
+  if (std::abs(right.z - left.z) > 1.5 * halfWidth) return std::max(left.z, right.z);
   const double t = (x - left.x) / (right.x - left.x);  // right.x > x >= left.x
   return left.z + t * (right.z - left.z);
 }
@@ -62,7 +65,7 @@ std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<
     }
   }
   std::vector<double> heights(xs.size());
-  for (std::size_t g = 0; g < xs.size(); ++g) heights[g] = interpolated(left[g], right[g], xs[g]);
+  for (std::size_t g = 0; g < xs.size(); ++g) heights[g] = interpolated(left[g], right[g], xs[g], halfWidth);
   return heights;
 }
 

@@ -15,7 +15,7 @@
 namespace mlpgr::solvers {
 
 /// Default half width of a gauge window, in particle spacings dx.
-inline constexpr double gaugeHalfWidthFactor = 1.5;
+inline constexpr double gaugeHalfWidthFactor = 1.0;
 /// Support radius of the probe interpolation, in particle spacings dx.
 inline constexpr double probeRadiusFactor = 2.1;
 
@@ -24,10 +24,12 @@ inline constexpr double probeRadiusFactor = 2.1;
 /// Among the fluid particles (Inner and FreeSurface) with |x_i - x| < halfWidth (1 - 1e-9: a
 /// column exactly one halfWidth away stays out despite round-off), the topmost one
 /// left of the line (x_i <= x) and the topmost one right of it (x_i > x) are taken; the result is
-/// the linear interpolation in x between the two. With fluid on one side only (next to a wall, at
+/// the linear interpolation in x between the two, unless they differ by more than 1.5 halfWidth (one
+/// side's surface column lies just outside the window and an interior particle drifted in: seen
+/// as a 0.6 m dip on a 5 cm wave) when the higher is taken. With fluid on one side only (next to a wall, at
 /// the tip of a front) it is the z of that side's topmost particle; NaN when no fluid particle is
-/// in the window. With halfWidth = dx on a lattice the two are the tops of the neighbouring
-/// columns, and the result is continuous in x. Under an overturning wave (the line crosses the
+/// in the window. With halfWidth = dx (the default) on a lattice the two are the tops of the
+/// neighbouring columns, and the result is continuous in x. Under an overturning wave (the line crosses the
 /// surface several times) it is the highest crossing: the top of the plunging tongue, not the
 /// water level below it; a detached drop inside the window counts as fluid.
 double surfaceElevation(const particles::ParticleSet& set, double x, double halfWidth);

@@ -17,7 +17,7 @@ const io::DictSchema& waveGaugesSchema() {
         io::typedKey("positions", io::KeyType::ScalarList, std::nullopt, "m",
                      "x of the vertical gauge lines."),
         io::scalarKey("halfWidth", "0", "m",
-                      "Half width of the window around each gauge line; 0: 1.5 particle spacings dx.", 0.0)};
+                      "Half width of the window around each gauge line; 0: one particle spacing dx.", 0.0)};
     for (auto& key : sampleControlKeys()) s.keys.push_back(std::move(key));
     return s;
   }();
