@@ -7,35 +7,42 @@ namespace mlpgr::solvers {
 
 namespace {
 
-// Measured MEASUREMENT_DATE on the development machine (2-core AMD EPYC, 24 GB, shared with other
-// jobs), Release build, UMFPACK, linear MLS basis (the templates' settings), with
-//   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 1e4,5e4,2.5e5 5
-//   OMP_NUM_THREADS=2 build/bin/caseBenchmark -scaling 1e4,5e4,2.5e5 5
-// (the hump tank of caseBenchmark, 5 timed steps after a warm-up, no output; peak memory from
-// ru_maxrss of each size's process).
+// Measured 2026-12-12 on the development machine (2 vCPU AMD EPYC, 24 GB, shared with other jobs:
+// load average 3-13), Release build, UMFPACK, linear MLS basis (the templates' settings), with
+//   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 1e3,3e3,1e4 5
+//   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 1e4,3e4,1e5,2.5e5 3
+//   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 1e6 2
+// (the hump tank of caseBenchmark, 40 m x 1 m, dt = dx / (5 m/s), timed steps after a warm-up, no
+// output). us/particle-step is the CPU time of the 1-thread process (steadier than the wall time on
+// the shared machine); the LU share is the factorisation and solve part of the step; KB/particle is
+// the peak resident memory (ru_maxrss) of the size's own process above its start, per particle.
 const std::vector<CostSample> samples = {
-    // particles, us/particle-step 1 thread, 2 threads, peak memory [MB]
-    {1.0e4, 10.0, 6.0, 40.0},
-    {5.0e4, 12.0, 7.0, 120.0},
-    {2.5e5, 15.0, 9.0, 500.0},
+    // particles, us/particle-step (1 thread), LU share, KB/particle
+    {1212, 7.888, 0.271, 3.726},     {3478, 8.700, 0.321, 3.244},    {10777, 14.843, 0.505, 2.823},
+    {30716, 19.188, 0.624, 3.386},   {102101, 23.155, 0.673, 3.058}, {253120, 38.065, 0.822, 3.885},
+    {1005992, 55.832, 0.873, 3.288},
 };
 
-// Peak memory = fixedMB + kilobytesPerParticle * N: least squares through the samples above.
-constexpr double fixedMB = 30.0;
-constexpr double kilobytesPerParticle = 2.0;
+// The fixed part of the peak memory of mlpgrFsiFoam: libraries, dictionaries, the VTK writer
+// (measured: 17 MB for -help, 24.1 MB for the 1081-particle damBreak template) [MB].
+constexpr double fixedMB = 20.0;
 
-// Binary particles.vtp: 3 + 3 + 3 doubles (points, U, normal), 5 scalars (p, kind, id, patch,
-// parent) per particle, measured on written files (bytes per particle) plus the fixed part.
-constexpr double fileBytesPerParticle = 112.0;
+// A time directory: binary particles.vtp (points, U, normal, p, kind, id, patch, parent) and
+// uniform/time; measured 150,967 bytes for the 1081 particles of damBreak.
+constexpr double fileBytesPerParticle = 136.0;
 constexpr double fileFixedBytes = 4096.0;
 
-/// log-log interpolation of y(N) between the samples, the end segments extended beyond them.
-double interpolate(double particles, double CostSample::*field) {
-  const std::size_t n = samples.size();
-  if (n == 1) return samples[0].*field;
-  const double x = std::log(std::max(particles, 1.0));
+/// The segment of the samples around x = log N: index k with samples k-1 and k (1 <= k < size).
+std::size_t segment(double logN) {
   std::size_t k = 1;
-  while (k + 1 < n && x > std::log(samples[k].particles)) ++k;
+  while (k + 1 < samples.size() && logN > std::log(samples[k].particles)) ++k;
+  return k;
+}
+
+/// y(N) interpolated linearly in (log N, log y) between the samples.
+double logLog(double particles, double CostSample::*field) {
+  const double x = std::log(particles);
+  const std::size_t k = segment(x);
   const CostSample& a = samples[k - 1];
   const CostSample& b = samples[k];
   const double xa = std::log(a.particles), xb = std::log(b.particles);
@@ -43,21 +50,32 @@ double interpolate(double particles, double CostSample::*field) {
   return std::exp(std::log(a.*field) + slope * (x - xa));
 }
 
+/// y(N) interpolated linearly in log N between the samples, constant beyond them.
+double logLinear(double particles, double CostSample::*field) {
+  const double x = std::clamp(std::log(particles), std::log(samples.front().particles),
+                              std::log(samples.back().particles));
+  const std::size_t k = segment(x);
+  const CostSample& a = samples[k - 1];
+  const CostSample& b = samples[k];
+  const double t = (x - std::log(a.particles)) / (std::log(b.particles) - std::log(a.particles));
+  return a.*field + t * (b.*field - a.*field);
+}
+
 }  // namespace
 
 const std::vector<CostSample>& costSamples() { return samples; }
 
 double microsPerParticleStep(double particles, int threads) {
-  const double one = interpolate(particles, &CostSample::microsOneThread);
-  const double two = interpolate(particles, &CostSample::microsTwoThreads);
-  // Amdahl: c(T) = c(1) (s + (1 - s) / T); c(2) / c(1) = (1 + s) / 2.
-  const double serial = std::clamp(2.0 * two / one - 1.0, 0.0, 1.0);
-  const double t = std::max(threads, 1);
-  return one * (serial + (1.0 - serial) / t);
+  const double n = std::max(particles, samples.front().particles);
+  const double one = logLog(n, &CostSample::microsOneThread);
+  const double serial = std::clamp(logLinear(n, &CostSample::luShare), 0.0, 1.0);
+  return one * (serial + (1.0 - serial) / std::max(threads, 1));
 }
 
 double peakMemoryBytes(double particles) {
-  return 1024.0 * 1024.0 * fixedMB + 1024.0 * kilobytesPerParticle * std::max(particles, 0.0);
+  const double n = std::max(particles, 0.0);
+  const double kilobytes = n > 0.0 ? logLinear(n, &CostSample::kilobytesPerParticle) * n : 0.0;
+  return 1024.0 * 1024.0 * fixedMB + 1024.0 * kilobytes;
 }
 
 double timeDirectoryBytes(double particles) {
@@ -65,8 +83,8 @@ double timeDirectoryBytes(double particles) {
 }
 
 std::string costModelSource() {
-  return "measured MEASUREMENT_DATE with 'OMP_NUM_THREADS=1|2 caseBenchmark -scaling 1e4,5e4,2.5e5 5' "
-         "(Release, UMFPACK, linear basis, 2-core AMD EPYC)";
+  return "measured 2026-12-12 with 'OMP_NUM_THREADS=1 caseBenchmark -scaling 1e3,...,1e6' (Release, UMFPACK, "
+         "linear basis, 40 m x 1 m tank, 2-vCPU AMD EPYC); threads > 1: Amdahl's law, the LU share serial";
 }
 
 }  // namespace mlpgr::solvers

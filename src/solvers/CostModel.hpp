@@ -3,29 +3,33 @@
 // IMLPG_R fluid step as a function of the particle count N and the thread count, the peak resident
 // memory [bytes] and the size of one written time directory [bytes] as functions of N. The
 // constants (CostModel.cpp) were measured on the development machine with the command recorded
-// there; other machines, solvers than UMFPACK and the quadratic basis differ.
+// there on the 40 m x 1 m tank of caseBenchmark; other machines, other solvers than UMFPACK, the
+// quadratic basis and deeper domains (a wider band for the LU factorisation) differ.
 #include <string>
 #include <vector>
 
 namespace mlpgr::solvers {
 
-/// One measured size of the model: us/particle-step with 1 and 2 threads, peak memory [MB].
+/// One measured size of the model (1 thread): us/particle-step, the share of the step in the
+/// serial sparse LU (factorisation and solve), peak memory per particle [KB].
 struct CostSample {
   double particles = 0.0;
   double microsOneThread = 0.0;
-  double microsTwoThreads = 0.0;
-  double peakMB = 0.0;
+  double luShare = 0.0;
+  double kilobytesPerParticle = 0.0;
 };
 
 /// The measured samples, in increasing particle count.
 const std::vector<CostSample>& costSamples();
 
 /// Wall time per particle-step [us] for `particles` particles on `threads` threads: log-log
-/// interpolation in N between the samples (the end slopes beyond them) and Amdahl's law in the
-/// thread count, with the serial fraction from the 1- and 2-thread figures.
+/// interpolation in N between the samples (below the smallest sample its figure, above the largest
+/// the last slope) and Amdahl's law in the thread count with the LU share as the serial part
+/// (the ideal for the OpenMP phases; threads <= 0 count as 1).
 double microsPerParticleStep(double particles, int threads);
 
-/// Peak resident memory of a run [bytes]: a fixed part plus a linear cost per particle.
+/// Peak resident memory of a run [bytes]: the program's fixed part plus the measured memory per
+/// particle times N (the per-particle figure interpolated in log N, constant beyond the samples).
 double peakMemoryBytes(double particles);
 
 /// Size of one time directory (binary particles.vtp and uniform/time) [bytes].

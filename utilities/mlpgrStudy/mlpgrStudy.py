@@ -285,8 +285,8 @@ def logFigures(folder):
       totals = re.findall(r"^\s*total\s+(\d+)\s*$", stream.read(), re.M)
       particles = int(totals[-1]) if totals else None
     with open(os.path.join(folder, "log.mlpgrFsiFoam")) as stream:
-      summary = re.findall(r"Run summary: (\d+) steps.*?(?:, ([0-9.eE+-]+) us/particle-step)?$", stream.read(),
-                           re.M)
+      pattern = r"Run summary: (\d+) steps.*?(?:, ([0-9.eE+-]+) us/particle-step)?$"
+      summary = re.findall(pattern, stream.read(), re.M)
     if summary:
       steps = int(summary[-1][0])
       micros = float(summary[-1][1]) if summary[-1][1] else None
@@ -431,8 +431,10 @@ def study(args):
       elapsed = time.monotonic() - start
       eta = elapsed * (len(runs) - done[0]) / done[0]
       result = run.row["status"] + (f": {run.row['failure']}" if run.row["failure"] else "")
-      print(f"  done {done[0]} of {len(runs)}: {run.label()} {result}, wall {run.row.get('wallTime_s', '-')} s"
-            f", elapsed {clock(elapsed)}, ETA {clock(eta)}", flush=True)
+      wall = run.row.get("wallTime_s", "-")
+      print(f"  done {done[0]} of {len(runs)}: {run.label()} {result}, wall {wall} s, "
+            f"elapsed {clock(elapsed)}, "
+            f"ETA {clock(eta)}", flush=True)
 
   with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
     list(pool.map(one, runs))

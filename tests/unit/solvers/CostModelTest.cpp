@@ -1,8 +1,8 @@
 // The dry-run cost model (src/solvers/CostModel.cpp) against its own measured samples: at a sample's
 // particle count and one thread it returns the sample (the interpolation passes through its nodes),
 // between two samples it lies between them, more threads never cost more and never less than the
-// serial (LU) share, and the memory grows with N. The samples are the measured data; the tests check
-// that the model reads them as documented.
+// serial (LU) share, below the smallest sample the cost is that sample's, and the memory grows with N. The
+// samples are the measured data; the tests check that the model reads them as documented.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +18,9 @@ TEST(CostModel, OneThreadReproducesTheSamples) {
   ASSERT_GE(costSamples().size(), 2u);
   for (const CostSample& s : costSamples()) {
     EXPECT_NEAR(microsPerParticleStep(s.particles, 1), s.microsOneThread, 1e-9 * s.microsOneThread);
-    EXPECT_NEAR(peakMemoryBytes(s.particles) / (1024.0 * 1024.0), s.peakMB, 1e-6 * s.peakMB);
+    // The fixed part (N = 0) plus the sample's memory per particle.
+    const double perParticle = (peakMemoryBytes(s.particles) - peakMemoryBytes(0.0)) / s.particles;
+    EXPECT_NEAR(perParticle, 1024.0 * s.kilobytesPerParticle, 1e-9 * perParticle);
   }
 }
 
@@ -30,6 +32,11 @@ TEST(CostModel, BetweenTwoSamplesTheCostLiesBetweenThem) {
     EXPECT_GE(c, std::min(s[k - 1].microsOneThread, s[k].microsOneThread) - 1e-12);
     EXPECT_LE(c, std::max(s[k - 1].microsOneThread, s[k].microsOneThread) + 1e-12);
   }
+}
+
+TEST(CostModel, BelowTheSmallestSampleTheCostIsItsCost) {
+  const CostSample& first = costSamples().front();
+  EXPECT_DOUBLE_EQ(microsPerParticleStep(0.1 * first.particles, 1), first.microsOneThread);
 }
 
 TEST(CostModel, ThreadsFollowAmdahlsLawWithTheLuShare) {
