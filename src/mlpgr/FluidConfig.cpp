@@ -87,6 +87,10 @@ const io::DictSchema& mlpgrSchemesSchema() {
                      "Fluid particles closer to a wall than this are put back "
                      "(0: off)",
                      0.0, 1.0),
+       io::scalarKey("minSeparation", "0.5", "dx",
+                     "Two fluid particles closer than this are pushed apart to it (a clumped pair makes "
+                     "the SFDI gradient singular; 0 disables)",
+                     0.0, 0.9),
        io::scalarKey("domainMargin", "10", "dx",
                      "A particle this far outside the walls' bounding box stops the run", 1.0, 1e6),
        io::typedKey("freeSurface", KeyType::Dict, "{}", "", "Free-surface identification",
@@ -146,6 +150,7 @@ SchemeSettings readSchemes(const io::Dictionary& dict, io::Diagnostics& diagnost
   s.densityWeight = r.scalar("densityWeight");
   s.wetRadius = r.scalar("wetRadius");
   s.wallClearance = r.scalar("wallClearance");
+  s.minSeparation = r.scalar("minSeparation");
   s.domainMargin = r.scalar("domainMargin");
   const io::Dictionary* fs = r.dict("freeSurface");
   r.finish();

@@ -365,6 +365,37 @@ void FluidSolver::keepOffWalls() {
   stats_.wallCorrections = corrections;
 }
 
+void FluidSolver::separateCloseParticles() {
+  // Two fluid particles that come (nearly) together make the SFDI gradient of either singular: a
+  // free-surface pair next to the paddle met at 8.23 s of the solitary wave and the next step gave
+  // 38 m/s; kept 0.1 or 0.3 dx apart the pair stayed clumped and blew up by 8.8 s, at 0.5 dx it
+  // did not. Each pair closer than minSeparation dx is pushed apart symmetrically along the line
+  // joining it (positions only, the momentum is unchanged), as the collision step of MPS codes.
+  const double minimum = config_.schemes.minSeparation * dx_;
+  stats_.separatedPairs = 0;
+  if (minimum <= 0.0) return;
+  const std::size_t n = set_.size();
+  separation_.assign(n, Vec2::Zero());
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!particles::isFluid(set_.kind[i])) continue;
+    for (const std::int32_t* jp = neighbours_.begin(i); jp != neighbours_.end(i); ++jp) {
+      const auto j = static_cast<std::size_t>(*jp);
+      if (j <= i || !particles::isFluid(set_.kind[j])) continue;
+      const Vec2 d = set_.position[j] - set_.position[i];
+      const double r = d.norm();
+      if (r >= minimum) continue;
+      // Coincident particles: separate along x, deterministically by index.
+      const Vec2 e = r > 1e-12 * dx_ ? Vec2(d / r) : Vec2(1.0, 0.0);
+      separation_[i] -= 0.5 * (minimum - r) * e;
+      separation_[j] += 0.5 * (minimum - r) * e;
+      ++pairs;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) set_.position[i] += separation_[i];
+  stats_.separatedPairs = pairs;
+}
+
 void FluidSolver::checkState(double time) const {
   for (std::size_t i = 0; i < set_.size(); ++i) {
     const Vec2& r = set_.position[i];
@@ -428,6 +459,7 @@ void FluidSolver::finishStep() {
   correct(stepDt_);
   interpolateVelocities();
   keepOffWalls();
+  separateCloseParticles();
   for (auto* motion : motions_) motion->accept();
   ++step_;
   stats_.assembly = equation_->stats();
@@ -461,7 +493,8 @@ std::vector<std::string> FluidSolver::stepReport() const {
   l1 << "MLPG_R (" << updateSchemeName(config_.schemes.update) << "): inner " << a.innerRows << ", surface "
      << stats_.surfaceParticles << ", wall rows " << a.neumannRows << ", dry/Dirichlet " << a.dirichletRows
      << ", fallbacks: lower-order " << a.lowerOrderFallbacks << " Shepard " << a.shepardFallbacks
-     << ", wall corrections " << stats_.wallCorrections << ", max |U| " << stats_.maxSpeed << " m/s";
+     << ", wall corrections " << stats_.wallCorrections << ", separated pairs " << stats_.separatedPairs
+     << ", max |U| " << stats_.maxSpeed << " m/s";
   l2 << linearSolver_->name() << ": solving for p, relative residual = " << stats_.solve.relativeResidual
      << ", iterations " << stats_.solve.iterations;
   return {l1.str(), l2.str()};

@@ -21,6 +21,7 @@ namespace mlpgr::method {
 struct FluidStepStats {
   std::size_t surfaceParticles = 0;
   std::size_t wallCorrections = 0;
+  std::size_t separatedPairs = 0;
   std::size_t degenerateGradients = 0;
   double maxSpeed = 0.0;
   linalg::SolveStats solve;
@@ -83,6 +84,7 @@ class FluidSolver : public solvers::SolverModule {
   void interpolateVelocities();
   void slipVelocities();
   void keepOffWalls();
+  void separateCloseParticles();
   void checkState(double time) const;
   double neighbourRadius() const;
   double maxFluidSpeed() const;  ///< largest |U| over the fluid particles [m/s]
@@ -108,6 +110,7 @@ class FluidSolver : public solvers::SolverModule {
   std::vector<Vec2> startPosition_, predicted_, uStar_, boundaryVelocity_, laplacianU_, dataSite_, uNew_,
       movePosition_, boundaryNormal_;
   std::vector<std::uint8_t> active_;
+  std::vector<Vec2> separation_;  ///< position corrections of separateCloseParticles()
   std::vector<double> compression_;  ///< max(0, n*/n0 - 1) per particle (densityWeight > 0)
   double referenceDensity_ = 0.0;    ///< n0: particle number density of the initial interior
   linalg::Vector pressure_;
