@@ -19,6 +19,7 @@
 #include "io/case/TimeDirectory.hpp"
 #include "particles/ParticleSet.hpp"
 #include "solvers/CaseSetup.hpp"
+#include "solvers/CommandLine.hpp"
 #include "solvers/CostModel.hpp"
 #include "solvers/RunLoop.hpp"
 
@@ -57,27 +58,10 @@ std::string usage(const ApplicationInfo& info) {
 
 /// OpenFOAM-style single-dash long options ("-case DIR"); "--case" works too.
 std::optional<Options> parseOptions(int argc, char** argv, const ApplicationInfo& info) {
-  namespace style = po::command_line_style;
   po::variables_map values;
   const po::options_description table = optionTable();  // the parsed options point to it
-  try {
-    const auto parsed = po::command_line_parser(argc, argv)
-                            .options(table)
-                            .style(style::allow_long | style::long_allow_next | style::long_allow_adjacent |
-                                   style::allow_long_disguise)
-                            .allow_unregistered()
-                            .run();
-    const auto unknown = po::collect_unrecognized(parsed.options, po::include_positional);
-    if (!unknown.empty()) {
-      const bool isOption = unknown.front().starts_with("-");
-      printError(std::string(isOption ? "unknown option '" : "unexpected argument '") + unknown.front() +
-                 "'\n\n" + usage(info));
-      return std::nullopt;
-    }
-    po::store(parsed, values);
-    po::notify(values);
-  } catch (const po::error& error) {
-    printError(std::string(error.what()) + "\n\n" + usage(info));
+  if (const std::string error = parseFoamStyleOptions(argc, argv, table, values); !error.empty()) {
+    printError(error + "\n\n" + usage(info));
     return std::nullopt;
   }
   Options options;

@@ -1,5 +1,5 @@
 mlpgr_library(solvers
-  SOURCES Application.cpp CaseSetup.cpp CostModel.cpp FunctionObject.cpp RunLoop.cpp RunStatistics.cpp
+  SOURCES Application.cpp CommandLine.cpp CaseSetup.cpp CostModel.cpp FunctionObject.cpp RunLoop.cpp RunStatistics.cpp
           Sampling.cpp PostProcessingFile.cpp SamplingFunctionObject.cpp WaveGauges.cpp Probes.cpp Forces.cpp
           TimeSelection.cpp PostProcess.cpp
   DEPENDS mlpgr::casedir mlpgr::particles

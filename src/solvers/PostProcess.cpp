@@ -7,6 +7,7 @@
 #include "core/Log.hpp"
 #include "io/case/TimeDirectory.hpp"
 #include "particles/ParticleFile.hpp"
+#include "solvers/CommandLine.hpp"
 #include "solvers/FunctionObject.hpp"
 #include "solvers/PostProcessingFile.hpp"
 #include "solvers/RunLoop.hpp"
@@ -185,26 +186,8 @@ std::optional<PostProcessOptions> parseOptions(int argc, char** argv, const std:
       "time", po::value<std::string>(), "time")("latestTime", "latest");
   if (withDict) table.add_options()("dict", po::value<std::string>(), "dict");
   po::variables_map values;
-  try {
-    namespace style = po::command_line_style;
-    const auto parsed = po::command_line_parser(argc, argv)
-                            .options(table)
-                            .style(style::allow_long | style::long_allow_next | style::long_allow_adjacent |
-                                   style::allow_long_disguise)
-                            .allow_unregistered()
-                            .run();
-    const auto unknown = po::collect_unrecognized(parsed.options, po::include_positional);
-    if (!unknown.empty()) {
-      const bool isOption = unknown.front().starts_with("-");
-      printError(program + ": " + (isOption ? "unknown option '" : "unexpected argument '") +
-                 unknown.front() + "'\n\n" + usage);
-      exitCode = 1;
-      return std::nullopt;
-    }
-    po::store(parsed, values);
-    po::notify(values);
-  } catch (const po::error& error) {
-    printError(program + ": " + error.what() + "\n\n" + usage);
+  if (const std::string error = parseFoamStyleOptions(argc, argv, table, values); !error.empty()) {
+    printError(program + ": " + error + "\n\n" + usage);
     exitCode = 1;
     return std::nullopt;
   }
