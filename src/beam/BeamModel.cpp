@@ -268,10 +268,14 @@ Modes BeamModel::modes(int count) const {
   return result;
 }
 
-double BeamModel::deflectionAt(const Vector& displacement, double s) const {
-  checkSize(displacement, "the displacement");
+double BeamModel::interpolated(const Vector& field, double s, const char* what) const {
+  checkSize(field, what);
   const auto [e, xi] = locate(s);
-  return hermiteShape(xi, elementLength()).dot(elementValues(displacement, e));
+  return hermiteShape(xi, elementLength()).dot(elementValues(field, e));
+}
+
+double BeamModel::deflectionAt(const Vector& displacement, double s) const {
+  return interpolated(displacement, s, "the displacement");
 }
 
 double BeamModel::rotationAt(const Vector& displacement, double s) const {
@@ -281,9 +285,7 @@ double BeamModel::rotationAt(const Vector& displacement, double s) const {
 }
 
 double BeamModel::velocityAt(const Vector& velocity, double s) const {
-  checkSize(velocity, "the velocity");
-  const auto [e, xi] = locate(s);
-  return hermiteShape(xi, elementLength()).dot(elementValues(velocity, e));
+  return interpolated(velocity, s, "the velocity");
 }
 
 double BeamModel::bendingMomentAt(const Vector& displacement, double s) const {

@@ -104,6 +104,8 @@ class BeamModel {
   Eigen::Matrix<double, 4, 1> elementValues(const Vector& free, int element) const;
   void addElementLoad(Vector& full, int element, const Eigen::Matrix<double, 4, 1>& load) const;
   void checkSize(const Vector& v, const char* what) const;
+  /// A nodal field (w or w_t and their slopes) at s, by the Hermite shape functions.
+  double interpolated(const Vector& field, double s, const char* what) const;
 
   std::string name_;
   double length_;

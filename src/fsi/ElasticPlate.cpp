@@ -36,15 +36,6 @@ Vec2 rotated(const Vec2& v, double angle) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 
-std::string numbers(const std::vector<double>& values) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(";
-  for (std::size_t i = 0; i < values.size(); ++i) s << (i ? " " : "") << values[i];
-  s << ")";
-  return s.str();
-}
-
 std::vector<double> readNumbers(const io::Dictionary& state, const std::string& key, std::size_t size) {
   const io::Entry* e = state.findEntry(key);
   if (!e || e->tokens.size() != 1 || !e->tokens.front().isList())
@@ -88,33 +79,44 @@ ElasticPlate::ElasticPlate(const beam::PlateConfig& config, const particles::Par
     arc_.push_back(s);
     offset_.push_back(d.dot(lateral_));
     referenceNormal_.push_back(set.normal[i]);
-    // Hydrostatic pressure of the initial (still or elevated) water column above the particle.
-    const double top = solvers::surfaceElevation(set, set.position[i].x(), 1.5 * spacing);
-    const double depth = std::isfinite(top) ? std::max(0.0, top - set.position[i].y()) : 0.0;
-    referencePressure_.push_back(rho * gravity.norm() * depth);
   }
   if (members_.empty())
     throw InputError("constant/structureProperties: plate '" + config.name + "': patch '" + config.patch +
                      "' has no particles");
+  // Hydrostatic pressure of the initial (still or elevated) water column above each particle; the
+  // surface heights in one pass over the particles.
+  std::vector<double> xs;
+  for (std::size_t i : members_) xs.push_back(set.position[i].x());
+  const std::vector<double> tops = solvers::surfaceElevations(set, xs, 1.5 * spacing);
+  for (std::size_t m = 0; m < members_.size(); ++m) {
+    const double z = set.position[members_[m]].y();
+    const double depth = std::isfinite(tops[m]) ? std::max(0.0, tops[m] - z) : 0.0;
+    referencePressure_.push_back(rho * gravity.norm() * depth);
+  }
   const double weight = model_.massPerLength() * gravity.dot(lateral_);
   weightLoad_ = model_.loadFromFunction([weight](double) { return weight; });
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofCount());
   trialDisplacement_ = trialVelocity_ = zero;
   // A fresh start: the water is at rest with the hydrostatic pressure the seeding does not store.
-  particles::ParticleSet initial = set;
-  for (std::size_t m = 0; m < members_.size(); ++m) initial.pressure[members_[m]] = referencePressure_[m];
-  oldLoad_ = newLoad_ = pressureLoad(initial);
+  oldLoad_ = newLoad_ = pressureLoad(set, referencePressure_);
   integrator_.initialise(zero, zero, oldLoad_);
 }
 
 Eigen::VectorXd ElasticPlate::pressureLoad(const particles::ParticleSet& set) const {
+  std::vector<double> memberPressure;
+  for (std::size_t i : members_) memberPressure.push_back(set.pressure[i]);
+  return pressureLoad(set, memberPressure);
+}
+
+Eigen::VectorXd ElasticPlate::pressureLoad(const particles::ParticleSet& set,
+                                           const std::vector<double>& memberPressure) const {
   std::vector<double> s, q, ds;
   const bool dynamic = config_.load == beam::LoadKind::DynamicPressure;
   for (std::size_t m = 0; m < members_.size(); ++m) {
     const std::size_t i = members_[m];
     if (set.kind[i] != Kind::Structure) continue;
     // The fluid pushes along its outward normal (into the plate); its share along e_n loads the beam.
-    const double p = set.pressure[i] - (dynamic ? referencePressure_[m] : 0.0);
+    const double p = memberPressure[m] - (dynamic ? referencePressure_[m] : 0.0);
     s.push_back(std::clamp(arc_[m], 0.0, config_.length));
     q.push_back(p * set.normal[i].dot(lateral_));
     ds.push_back(spacing_);
@@ -189,14 +191,14 @@ std::string ElasticPlate::writeVtp(const std::filesystem::path& dir, io::vtk::Fo
 }
 
 void ElasticPlate::writeState(io::Dictionary& state) const {
-  state.setValue(key("beamState"), numbers(integrator_.stateVector()));
-  state.setValue(key("load"), numbers(toStd(oldLoad_)));
-  state.setValue(key("arc"), numbers(arc_));
-  state.setValue(key("offset"), numbers(offset_));
-  state.setValue(key("referencePressure"), numbers(referencePressure_));
+  state.setValue(key("beamState"), io::exactNumberListText(integrator_.stateVector()));
+  state.setValue(key("load"), io::exactNumberListText(toStd(oldLoad_)));
+  state.setValue(key("arc"), io::exactNumberListText(arc_));
+  state.setValue(key("offset"), io::exactNumberListText(offset_));
+  state.setValue(key("referencePressure"), io::exactNumberListText(referencePressure_));
   std::vector<double> normals;
   for (const Vec2& n : referenceNormal_) normals.insert(normals.end(), {n.x(), n.y()});
-  state.setValue(key("referenceNormal"), numbers(normals));
+  state.setValue(key("referenceNormal"), io::exactNumberListText(normals));
 }
 
 void ElasticPlate::readState(const io::Dictionary& state) {

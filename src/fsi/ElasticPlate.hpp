@@ -60,7 +60,11 @@ class ElasticPlate : public particles::BoundaryMotion {
   double deflectionAt(double s) const;
 
  private:
+  /// The consistent load of the patch's pressures in `set`.
   Eigen::VectorXd pressureLoad(const particles::ParticleSet& set) const;
+  /// The same with the pressure of member m given as memberPressure[m] (normals from `set`).
+  Eigen::VectorXd pressureLoad(const particles::ParticleSet& set,
+                               const std::vector<double>& memberPressure) const;
   std::string key(const std::string& what) const { return "plate_" + config_.name + "_" + what; }
 
   beam::PlateConfig config_;

@@ -475,10 +475,7 @@ std::vector<std::string> FluidSolver::write(const std::filesystem::path& dir, do
 
 void FluidSolver::writeState(io::Dictionary& state) const {
   state.setValue("fluidSteps", std::to_string(step_));
-  std::ostringstream n0;
-  n0.precision(17);
-  n0 << referenceDensity_;
-  state.setValue("referenceNumberDensity", n0.str());
+  state.setValue("referenceNumberDensity", io::exactNumberText(referenceDensity_));
 }
 
 std::vector<const io::Dictionary*> FluidSolver::dictionaries() const {

@@ -37,13 +37,6 @@ int paddlePatchIndex(const std::string& name, const particles::ParticleSet& set)
   throw InputError(message);
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 std::unique_ptr<PaddleLaw> makePaddleLaw(const WaveMakerConfig& c, double gravity, double hingeDepth) {
@@ -82,8 +75,8 @@ WaveMaker::WaveMaker(const WaveMakerConfig& config, const particles::ParticleSet
   const double stillWaterLevel = set.position[lowest].y() + config.depth;
   const double hingeDepth = stillWaterLevel - hinge_.y();
   if (config.type == PaddleType::Flap && !(hingeDepth > 0.0))
-    throw InputError("constant/waveMakerProperties: the flap hinge " + number(hinge_.y()) +
-                     " m is not below the still water level " + number(stillWaterLevel) + " m");
+    throw InputError("constant/waveMakerProperties: the flap hinge " + io::exactNumberText(hinge_.y()) +
+                     " m is not below the still water level " + io::exactNumberText(stillWaterLevel) + " m");
   law_ = makePaddleLaw(config, gravity, hingeDepth);
 }
 
@@ -118,8 +111,8 @@ void WaveMaker::move(double time, double dt, const particles::ParticleSet& set, 
 }
 
 void WaveMaker::writeState(io::Dictionary& state) const {
-  state.setValue("waveMakerStroke", number(current_.q));
-  state.setValue("waveMakerRate", number(current_.rate));
+  state.setValue("waveMakerStroke", io::exactNumberText(current_.q));
+  state.setValue("waveMakerRate", io::exactNumberText(current_.rate));
 }
 
 void WaveMaker::readState(const io::Dictionary& state) {

@@ -14,12 +14,6 @@ namespace mlpgr::io {
 namespace fs = std::filesystem;
 
 namespace {
-std::string fullPrecision(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 void syncTree(const fs::path& dir) {
   for (const auto& item : fs::recursive_directory_iterator(dir)) syncPath(item.path());
   syncPath(dir);
@@ -53,11 +47,11 @@ fs::path seriesFileOf(const fs::path& caseDir) {
 
 Dictionary uniformTimeDictionary(const TimeStamp& stamp) {
   Dictionary dict("time");
-  dict.setValue("value", fullPrecision(stamp.time));
+  dict.setValue("value", exactNumberText(stamp.time));
   dict.setValue("name", "\"" + stamp.name + "\"");
   dict.setValue("index", std::to_string(stamp.index));
-  dict.setValue("deltaT", fullPrecision(stamp.deltaT));
-  dict.setValue("deltaT0", fullPrecision(stamp.deltaT0));
+  dict.setValue("deltaT", exactNumberText(stamp.deltaT));
+  dict.setValue("deltaT0", exactNumberText(stamp.deltaT0));
   return dict;
 }
 

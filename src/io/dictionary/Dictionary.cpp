@@ -364,4 +364,16 @@ std::string Dictionary::toString(int indent) const {
   return out;
 }
 
+std::string exactNumberText(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string exactNumberListText(const std::vector<double>& values) {
+  std::string text = "(";
+  for (std::size_t i = 0; i < values.size(); ++i) text += (i ? " " : "") + exactNumberText(values[i]);
+  return text + ")";
+}
+
 }  // namespace mlpgr::io

@@ -137,4 +137,10 @@ class Dictionary {
   friend class DictionaryParser;
 };
 
+/// Shortest text that reads back as exactly the same double ("0.05", "1e-06", "0.30000000000000004"):
+/// for state written into a time directory and read again on restart.
+std::string exactNumberText(double value);
+/// "(a b c)" of exactNumberText() values: a list entry for Dictionary::setValue.
+std::string exactNumberListText(const std::vector<double>& values);
+
 }  // namespace mlpgr::io

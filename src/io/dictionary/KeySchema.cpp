@@ -94,11 +94,7 @@ const KeyDecl* DictSchema::find(std::string_view key) const {
 // ---------------------------------------------------------------------------------------------
 // Text helpers shared with DictReader.cpp (KeyText.hpp)
 
-std::string formatScalar(double v) {
-  char buffer[64];
-  auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, result.ptr);
-}
+std::string formatScalar(double v) { return exactNumberText(v); }
 
 std::string rangeText(const KeyDecl& d) {
   const bool hasMin = std::isfinite(d.min);
