@@ -113,48 +113,61 @@ ElasticPlate::ElasticPlate(const beam::PlateConfig& config, const particles::Par
   integrator_.initialise(zero, zero, oldLoad_);
 }
 
-void ElasticPlate::setFollowerLoad(const particles::ParticleSet& set,
-                                   const std::vector<double>& memberPressure) {
+void ElasticPlate::setPointLoads(const particles::ParticleSet& set, const std::vector<double>& memberPressure,
+                                 bool undeformedNormals) {
   loadArc_.clear();
   loadQ_.clear();
   loadDs_.clear();
-  const bool dynamic = config_.load == beam::LoadKind::DynamicPressure;
-  for (std::size_t m = 0; m < members_.size(); ++m) {
-    if (set.kind[members_[m]] != Kind::Structure) continue;
-    // As the linear load, with the undeformed normal: the particle normal turns with the plate, so
-    // n.e_n(deformed) = n_ref.e_n; the beam applies q along its deformed normal.
-    const double p = memberPressure[m] - (dynamic ? referencePressure_[m] : 0.0);
-    loadArc_.push_back(std::clamp(arc_[m], 0.0, config_.length));
-    loadQ_.push_back(p * referenceNormal_[m].dot(lateral_));
-    loadDs_.push_back(spacing_);
-  }
-  corotational_->followerLoad(loadArc_, loadQ_, loadDs_, follower_);
-}
-
-const beam::BeamState& ElasticPlate::committed() const {
-  return corotational_ ? corotationalHht_->state() : integrator_.state();
-}
-
-Eigen::VectorXd ElasticPlate::pressureLoad(const particles::ParticleSet& set) const {
-  std::vector<double> memberPressure;
-  for (std::size_t i : members_) memberPressure.push_back(set.pressure[i]);
-  return pressureLoad(set, memberPressure);
-}
-
-Eigen::VectorXd ElasticPlate::pressureLoad(const particles::ParticleSet& set,
-                                           const std::vector<double>& memberPressure) const {
-  std::vector<double> s, q, ds;
   const bool dynamic = config_.load == beam::LoadKind::DynamicPressure;
   for (std::size_t m = 0; m < members_.size(); ++m) {
     const std::size_t i = members_[m];
     if (set.kind[i] != Kind::Structure) continue;
     // The fluid pushes along its outward normal (into the plate); its share along e_n loads the beam.
     const double p = memberPressure[m] - (dynamic ? referencePressure_[m] : 0.0);
-    s.push_back(std::clamp(arc_[m], 0.0, config_.length));
-    q.push_back(p * set.normal[i].dot(lateral_));
-    ds.push_back(spacing_);
+    const Vec2& normal = undeformedNormals ? referenceNormal_[m] : set.normal[i];
+    loadArc_.push_back(std::clamp(arc_[m], 0.0, config_.length));
+    loadQ_.push_back(p * normal.dot(lateral_));
+    loadDs_.push_back(spacing_);
   }
-  return model_.loadFromPointPressures(s, q, ds) + weightLoad_;
+}
+
+void ElasticPlate::setFollowerLoad(const particles::ParticleSet& set,
+                                   const std::vector<double>& memberPressure) {
+  // As the linear load, with the undeformed normal: the particle normal turns with the plate, so
+  // n.e_n(deformed) = n_ref.e_n; the beam applies q along its deformed normal.
+  setPointLoads(set, memberPressure, true);
+  corotational_->followerLoad(loadArc_, loadQ_, loadDs_, follower_);
+}
+
+double ElasticPlate::distributedLoadAt(double s) const {
+  // Hat functions of half-width one spacing around each point load: on evenly spaced particles
+  // they sum to one, so a uniform pressure is returned exactly (both faces add up).
+  double q = 0.0;
+  for (std::size_t k = 0; k < loadArc_.size(); ++k) {
+    const double weight = 1.0 - std::abs(s - loadArc_[k]) / spacing_;
+    if (weight > 0.0) q += loadQ_[k] * loadDs_[k] * weight / spacing_;
+  }
+  return q;
+}
+
+const beam::BeamState& ElasticPlate::committed() const {
+  return corotational_ ? corotationalHht_->state() : integrator_.state();
+}
+
+const std::vector<double>& ElasticPlate::memberPressures(const particles::ParticleSet& set) {
+  memberPressure_.clear();
+  for (std::size_t i : members_) memberPressure_.push_back(set.pressure[i]);
+  return memberPressure_;
+}
+
+Eigen::VectorXd ElasticPlate::pressureLoad(const particles::ParticleSet& set) {
+  return pressureLoad(set, memberPressures(set));
+}
+
+Eigen::VectorXd ElasticPlate::pressureLoad(const particles::ParticleSet& set,
+                                           const std::vector<double>& memberPressure) {
+  setPointLoads(set, memberPressure, false);
+  return model_.loadFromPointPressures(loadArc_, loadQ_, loadDs_) + weightLoad_;
 }
 
 Eigen::VectorXd ElasticPlate::predictor(double dt) const {
@@ -173,9 +186,7 @@ void ElasticPlate::setTrial(const Eigen::VectorXd& displacement, double dt) {
 
 Eigen::VectorXd ElasticPlate::structureStep(const particles::ParticleSet& set, double dt) {
   if (corotational_) {
-    memberPressure_.clear();
-    for (std::size_t i : members_) memberPressure_.push_back(set.pressure[i]);
-    setFollowerLoad(set, memberPressure_);
+    setFollowerLoad(set, memberPressures(set));
     const beam::BeamState& next = corotationalHht_->step(dt, deadLoad_, follower_);
     trialDisplacement_ = next.displacement;
     trialVelocity_ = next.velocity;
@@ -249,7 +260,7 @@ std::string ElasticPlate::writeCorotationalVtp(const std::filesystem::path& dir,
   const auto& st = corotationalHht_->state();
   const int samples = 4 * beam.elementCount();
   io::vtk::PolyData data;
-  std::vector<double> deflection, moment, rotation;
+  std::vector<double> deflection, moment, rotation, load;
   std::vector<Vec2> displacement, velocity;
   std::vector<std::int64_t> line;
   for (int k = 0; k <= samples; ++k) {
@@ -261,10 +272,12 @@ std::string ElasticPlate::writeCorotationalVtp(const std::filesystem::path& dir,
     velocity.push_back(toGlobal(beam.velocityAt(st.displacement, st.velocity, s)));
     moment.push_back(beam.bendingMomentAt(st.displacement, s));
     rotation.push_back(beam.rotationAt(st.displacement, s));
+    load.push_back(distributedLoadAt(s));
     line.push_back(k);
   }
   data.scalars["deflection"] = deflection;
   data.scalars["bendingMoment"] = moment;
+  data.scalars["load"] = load;
   data.scalars["rotation"] = rotation;
   data.vectors["displacement"] = displacement;
   data.vectors["velocity"] = velocity;
@@ -279,7 +292,7 @@ std::string ElasticPlate::writeVtp(const std::filesystem::path& dir, io::vtk::Fo
   const auto& st = integrator_.state();
   const int samples = 4 * model_.elementCount();
   io::vtk::PolyData data;
-  std::vector<double> deflection, speed, moment;
+  std::vector<double> deflection, speed, moment, load;
   std::vector<std::int64_t> line;
   for (int k = 0; k <= samples; ++k) {
     const double s = config_.length * k / samples;
@@ -288,11 +301,13 @@ std::string ElasticPlate::writeVtp(const std::filesystem::path& dir, io::vtk::Fo
     deflection.push_back(w);
     speed.push_back(model_.velocityAt(st.velocity, s));
     moment.push_back(model_.bendingMomentAt(st.displacement, s));
+    load.push_back(distributedLoadAt(s));
     line.push_back(k);
   }
   data.scalars["deflection"] = deflection;
   data.scalars["velocity"] = speed;
   data.scalars["bendingMoment"] = moment;
+  data.scalars["load"] = load;
   data.lines.push_back(line);
   const std::string name = "structure_" + config_.name + ".vtp";
   io::vtk::writeVtp(dir / name, data, format);

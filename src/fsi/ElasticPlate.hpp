@@ -58,7 +58,9 @@ class ElasticPlate : public particles::BoundaryMotion {
   /// Load at the start (HHT needs f at t_n): the committed state's pressure load.
   void initialiseLoad(const particles::ParticleSet& set);
 
-  /// structure_<name>.vtp: the deflected mid-line with deflection, velocity, bending moment, load.
+  /// structure_<name>.vtp: the deflected mid-line with deflection [m], velocity [m/s], bending
+  /// moment [N m per m of width], load [Pa] (the net fluid pressure along e_n the beam was last stepped
+  /// with); co-rotational plates add displacement [m] and rotation [rad].
   std::string writeVtp(const std::filesystem::path& dir, io::vtk::Format format) const;
   void writeState(io::Dictionary& state) const;
   void readState(const io::Dictionary& state);
@@ -73,11 +75,20 @@ class ElasticPlate : public particles::BoundaryMotion {
   bool corotational() const { return corotational_ != nullptr; }
 
  private:
-  /// The consistent load of the patch's pressures in `set`.
-  Eigen::VectorXd pressureLoad(const particles::ParticleSet& set) const;
+  /// The pressure of each member in `set` (into the work space memberPressure_).
+  const std::vector<double>& memberPressures(const particles::ParticleSet& set);
+  /// The consistent load of the patch's pressures in `set` (keeps the point loads for the output).
+  Eigen::VectorXd pressureLoad(const particles::ParticleSet& set);
   /// The same with the pressure of member m given as memberPressure[m] (normals from `set`).
-  Eigen::VectorXd pressureLoad(const particles::ParticleSet& set,
-                               const std::vector<double>& memberPressure) const;
+  Eigen::VectorXd pressureLoad(const particles::ParticleSet& set, const std::vector<double>& memberPressure);
+  /// The point loads q = p n.e_n [Pa] of the structure particles at their arc positions into
+  /// loadArc_, loadQ_, loadDs_ (p minus the initial hydrostatic for a dynamic load; normals of `set`,
+  /// or the undeflected ones for the co-rotational follower load).
+  void setPointLoads(const particles::ParticleSet& set, const std::vector<double>& memberPressure,
+                     bool undeformedNormals);
+  /// Net fluid load along e_n [Pa] at arc position s [m] from the last point loads (the output's
+  /// "load" field; the plate's weight is not in it).
+  double distributedLoadAt(double s) const;
   std::string key(const std::string& what) const { return "plate_" + config_.name + "_" + what; }
   const beam::BeamState& committed() const;
   /// The follower load of the member pressures into follower_ (co-rotational theory).
@@ -104,8 +115,8 @@ class ElasticPlate : public particles::BoundaryMotion {
   std::unique_ptr<beam::CorotationalHht> corotationalHht_;
   beam::FollowerLoad follower_;
   Eigen::VectorXd deadLoad_;                      ///< the weight m g, lumped (beam frame)
-  std::vector<double> loadArc_, loadQ_, loadDs_;  ///< work space of setFollowerLoad
-  std::vector<double> memberPressure_;            ///< work space of structureStep
+  std::vector<double> loadArc_, loadQ_, loadDs_;  ///< the last point loads (setPointLoads)
+  std::vector<double> memberPressure_;            ///< work space of structureStep and pressureLoad
 };
 
 }  // namespace mlpgr::fsi

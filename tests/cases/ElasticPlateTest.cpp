@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "../support/CaseRunner.hpp"
+#include "io/vtk/VtkPolyData.hpp"
 
 using namespace mlpgr;
 
@@ -51,6 +52,24 @@ TEST(ElasticPlate, HydrostaticColumnGivesTheStaticBeamDeflection) {
   // Issue bound 5 %; the bed pressure is within 0.1 % of rho g H (hydrostatic test), so 1 % holds.
   EXPECT_NEAR(-mid, expectedMid, 0.01 * expectedMid);
   EXPECT_NEAR(-quarter, expectedQuarter, 0.01 * expectedQuarter);
+  // The plate's output carries the load it was stepped with: the water column's pressure rho g H on
+  // the plate particles (on the mid-line, z = 0), along e_n like the deflection. 0.5 %: the bed
+  // pressure of the hydrostatic test is within 0.1 % of rho g H, and the hat-function smoothing of
+  // the particles' point loads is exact for a uniform load, the ends included.
+  const io::vtk::PolyData plate = io::vtk::readVtp(c.dir() / "1" / "structure_plate.vtp");
+  ASSERT_EQ(plate.scalars.count("load"), 1u);
+  const std::vector<double>& load = plate.scalars.at("load");
+  const std::vector<double>& deflection = plate.scalars.at("deflection");
+  ASSERT_EQ(load.size(), plate.points.size());
+  ASSERT_GT(load.size(), 20u);
+  const double columnPressure = 1000.0 * 9.81 * 2.0;
+  for (std::size_t k = 0; k < load.size(); ++k) {
+    const double s = plate.points[k].x();
+    EXPECT_NEAR(std::abs(load[k]), columnPressure, 0.005 * columnPressure) << "s = " << s;
+    if (s > 0.05 && s < 0.95) {  // the load pushes the way the plate bends (w = 0 at the clamps)
+      EXPECT_GT(load[k] * deflection[k], 0.0) << "s = " << s;
+    }
+  }
   // Every step converged (a step that does not stops the run), in a few iterations.
   std::ifstream log(c.dir() / "log.mlpgrFsiFoam");
   std::stringstream text;

@@ -9,14 +9,14 @@ For every pair (dx, dx/dt) it copies the template to <o>/dx<dx>_r<ratio>/, sets 
 system/seedParticlesDict and deltaT = dx / ratio in system/controlDict (writeInterval rounded to a
 whole number of steps, at least one), applies the -set edits (the first entry named key in file,
 appended when missing), runs seedParticles and mlpgrFsiFoam (N runs at once, each with
-OMP_NUM_THREADS=1), measures the solver's wall time and peak memory (ru_maxrss of the process), and
+OMP_NUM_THREADS=1), measures the solver's wall and CPU time and peak memory (ru_maxrss of the process), and
 computes the template's error measures (studyMetrics.py: damBreak, initialElevationRigidPlate,
-solitaryWaveFlatBed, hydrostaticTank; -metric none for none). It writes
+solitaryWaveFlatBed, hydrostaticTank, elasticGate; -metric none for none). It writes
 
-  <o>/study.csv  one row per run: dx [m], dt [s], ratio dx/dt [m/s], particles, steps, wall time [s],
+  <o>/study.csv  one row per run: dx [m], dt [s], ratio dx/dt [m/s], particles, steps, wall and CPU time [s],
                  us/particle-step, peak memory [MB], the error measures, status ok|failed and the
                  failure line of the log (rewritten after every run, so a stopped study keeps its rows)
-  <o>/study.png  the primary error against the wall time, log-log, each point labelled, the Pareto
+  <o>/study.png  the primary error against the CPU time, log-log, each point labelled, the Pareto
                  front (no other run both cheaper and more accurate) marked
 
 Progress (run i of n, ETA) goes to stdout. Exit status 1 for a bad option, template or program, and
@@ -38,8 +38,8 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 RESERVED_KEYS = {("system/seedParticlesDict", "dx"), ("system/controlDict", "deltaT")}
-BASE_COLUMNS = ["case", "dx", "dt", "ratio", "particles", "steps", "wallTime_s", "us_per_particle_step",
-                "peakMemory_MB"]
+BASE_COLUMNS = ["case", "dx", "dt", "ratio", "particles", "steps", "wallTime_s", "cpuTime_s",
+                "us_per_particle_step", "peakMemory_MB"]
 TAIL_COLUMNS = ["status", "failure", "note"]
 
 
@@ -214,7 +214,9 @@ TIME_PROGRAM = "/usr/bin/time"  # GNU time (Debian's package 'time'): the peak m
 
 
 def runProgram(program, folder, logName, timeout):
-  """(exit status or None on timeout, wall time [s], peak memory [MB]) of a program run in folder.
+  """(exit status or None on timeout, wall time [s], CPU time [s], peak memory [MB]) of a program run
+  in folder. The CPU time (user + system, of the program and its children) is the cost measure that
+  other jobs on a shared machine do not inflate.
   The peak memory is the program's maximum resident set size as GNU time reports it; without
   /usr/bin/time it is ru_maxrss of the child process, which on Linux also counts the memory of this
   Python process at the fork (an upper bound)."""
@@ -251,7 +253,7 @@ def runProgram(program, folder, logName, timeout):
     except (OSError, ValueError, IndexError):
       pass
   code = None if timedOut.is_set() else process.returncode
-  return code, wall, peak
+  return code, wall, usage.ru_utime + usage.ru_stime, peak
 
 
 def failureLine(logPath, code):
@@ -298,14 +300,15 @@ def logFigures(folder):
 def execute(run, programs, metric, timeout):
   """Seeds and runs one case and measures it; fills run.row."""
   row = run.row
-  code, _, _ = runProgram(programs["seedParticles"], run.folder, "log.seedParticles", 0)
+  code, _, _, _ = runProgram(programs["seedParticles"], run.folder, "log.seedParticles", 0)
   if code != 0:
     row.update(status="failed", failure="seedParticles: " +
                failureLine(os.path.join(run.folder, "log.seedParticles"), code))
     return
-  code, wall, peak = runProgram(programs["mlpgrFsiFoam"], run.folder, "log.mlpgrFsiFoam", timeout)
+  code, wall, cpu, peak = runProgram(programs["mlpgrFsiFoam"], run.folder, "log.mlpgrFsiFoam", timeout)
   particles, steps, micros = logFigures(run.folder)
-  row.update(particles=particles, steps=steps, wallTime_s=f"{wall:.3f}", peakMemory_MB=f"{peak:.1f}")
+  row.update(particles=particles, steps=steps, wallTime_s=f"{wall:.3f}", cpuTime_s=f"{cpu:.3f}",
+             peakMemory_MB=f"{peak:.1f}")
   if micros is None and particles and steps:
     micros = 1e6 * wall / (particles * steps)
   row["us_per_particle_step"] = f"{micros:.4g}" if micros else ""
@@ -353,12 +356,12 @@ def plot(path, runs, primary, template):
   matplotlib.use("Agg")
   import matplotlib.pyplot as plt
   usable = [r for r in runs if r.row["status"] == "ok" and primary and
-            _positive(r.row.get(primary)) and _positive(r.row.get("wallTime_s"))]
+            _positive(r.row.get(primary)) and _positive(r.row.get("cpuTime_s"))]
   figure = plt.figure(figsize=(8, 6), dpi=100)
   axes = figure.add_subplot()
   name = os.path.basename(os.path.normpath(template))
   if usable:
-    points = [(float(r.row["wallTime_s"]), float(r.row[primary])) for r in usable]
+    points = [(float(r.row["cpuTime_s"]), float(r.row[primary])) for r in usable]
     axes.loglog([p[0] for p in points], [p[1] for p in points], "o", color="tab:blue", label="runs")
     front = paretoFront(points)
     axes.loglog([points[i][0] for i in front], [points[i][1] for i in front], "-s", color="tab:red",
@@ -372,7 +375,7 @@ def plot(path, runs, primary, template):
               transform=axes.transAxes)
   left = len(runs) - len(usable)
   note = f" ({left} of {len(runs)} runs not shown: failed or without an error)" if left else ""
-  axes.set_xlabel("wall time of mlpgrFsiFoam [s] (OMP_NUM_THREADS=1)")
+  axes.set_xlabel("CPU time of mlpgrFsiFoam [s] (OMP_NUM_THREADS=1)")
   axes.set_ylabel(primary or "error")
   axes.set_title(f"{name}: error against cost{note}", fontsize=10)
   axes.grid(True, which="both", alpha=0.3)

@@ -15,6 +15,12 @@ column names say them (_m: metres, Rel: relative, a fraction).
                               0.300, 0.295, 0.290 m; RMS relative error.
   hydrostaticTank             RMS of p - rho g (h - z) over the fluid at the last time, relative to
                               rho g h.
+  elasticGate                 gate tip x displacement (postProcessing/gateTip, probe 0 at s = L) against
+                              the experiment of Antoci et al. (2007), ../shared/validation/antoci2007/
+                              tipDisplacementX.csv (read there, not copied; MLPGR_VALIDATION names another
+                              validation folder): RMS over the experimental points the run covers and
+                              the peak, both relative to the measured peak 0.0464 m, and the peak time
+                              minus the measured 0.16 s.
 
 The readers come from utilities/plotCase/plotCase.py (particles.vtp, the exact solutions) and
 utilities/plotProbes/plotProbes.py (postProcessing files), found next to this file (installed) or in
@@ -113,11 +119,44 @@ def hydrostaticTank(case):
   return {"pressureRmsRel": rms / (rho * gravity * level), "pressureRms_Pa": rms}
 
 
+def _validationFile(*parts):
+  root = os.environ.get("MLPGR_VALIDATION") or os.path.join(_HERE, "..", "..", "..", "shared", "validation")
+  path = os.path.normpath(os.path.join(root, *parts))
+  if not os.path.isfile(path):
+    raise MetricError(f"no reference file {path} (set MLPGR_VALIDATION to the validation folder)")
+  return path
+
+
+def elasticGate(case):
+  peakMeasured, peakTimeMeasured = 0.0464, 0.16  # Antoci et al. (2007) tip x [m], its time [s]
+  reference = np.loadtxt(_validationFile("antoci2007", "tipDisplacementX.csv"), delimiter=",", ndmin=2)
+  try:
+    table = plotProbes.readProbes(case, "gateTip", "displacement.dat")
+    tipX = table.values[:, 0]
+  except plotProbes.ProbeError:
+    try:  # runs written before displacement.dat: the lateral deflection of the vertical gate is x
+      table = plotProbes.readProbes(case, "gateTip", "deflection.dat")
+      tipX = table.values[:, 0]
+    except plotProbes.ProbeError as error:
+      raise MetricError(str(error)) from None
+  covered = reference[:, 0] <= table.time[-1] + 1e-12
+  if covered.sum() < 2:
+    raise MetricError(f"the run (to {table.time[-1]:.3g} s) covers fewer than two experimental points")
+  simulated = np.interp(reference[covered, 0], table.time, tipX)
+  rms = math.sqrt(np.mean((simulated - reference[covered, 1]) ** 2))
+  peakIndex = int(np.nanargmax(tipX))
+  return {"tipXRmsRel": rms / peakMeasured,
+          "tipXPeakRel": (float(tipX[peakIndex]) - peakMeasured) / peakMeasured,
+          "tipXPeakTimeError_s": float(table.time[peakIndex]) - peakTimeMeasured,
+          "tipXPeak_m": float(tipX[peakIndex])}
+
+
 METRICS = {
     "damBreak": damBreak,
     "initialElevationRigidPlate": initialElevationRigidPlate,
     "solitaryWaveFlatBed": solitaryWaveFlatBed,
     "hydrostaticTank": hydrostaticTank,
+    "elasticGate": elasticGate,
 }
 
 # The columns each metric returns, the primary error first (study.csv has them even when every run failed).
@@ -126,4 +165,5 @@ COLUMNS = {
     "initialElevationRigidPlate": ["gaugeRmsRel", "gaugeRms_m"],
     "solitaryWaveFlatBed": ["crestRmsRel", "crest0_m", "crest1_m", "crest2_m"],
     "hydrostaticTank": ["pressureRmsRel", "pressureRms_Pa"],
+    "elasticGate": ["tipXRmsRel", "tipXPeakRel", "tipXPeakTimeError_s", "tipXPeak_m"],
 }

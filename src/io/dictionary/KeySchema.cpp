@@ -123,8 +123,11 @@ std::string joinWords(const std::vector<std::string>& words, const std::string& 
 // Diagnostics
 
 namespace {
+/// "file:line: message"; "file: message" for a whole-file problem (line 0); the message as it is when
+/// it already starts with the file's name (errors of the file readers name their file themselves).
 std::string withPosition(const SourcePosition& pos, const std::string& message) {
-  return pos.file.empty() ? message : pos.str() + ": " + message;
+  if (pos.file.empty() || message.starts_with(pos.file + ":")) return message;
+  return (pos.line > 0 ? pos.str() : pos.file) + ": " + message;
 }
 }  // namespace
 

@@ -100,8 +100,9 @@ TEST(MlpgrStudy, DamBreakTwoSpacingsGiveTwoRowsAndAPlot) {
   ASSERT_EQ(runStudy(output, "-dx 0.1,0.05 -ratio 10 -jobs 2 -set system/controlDict:endTime=0.1"), 0)
       << readText(output.string() + ".log");
   const Csv csv = readCsv(output / "study.csv");
-  for (const char* column : {"dx", "dt", "ratio", "particles", "steps", "wallTime_s", "us_per_particle_step",
-                             "peakMemory_MB", "surgeFrontRmsRel", "status", "failure"})
+  for (const char* column :
+       {"dx", "dt", "ratio", "particles", "steps", "wallTime_s", "cpuTime_s", "us_per_particle_step",
+        "peakMemory_MB", "surgeFrontRmsRel", "status", "failure"})
     EXPECT_NE(std::find(csv.header.begin(), csv.header.end(), column), csv.header.end()) << column;
   ASSERT_EQ(csv.rows.size(), 2u);
   const double spacings[] = {0.1, 0.05};
@@ -114,6 +115,9 @@ TEST(MlpgrStudy, DamBreakTwoSpacingsGiveTwoRowsAndAPlot) {
     const fs::path seedLog = output / csv.at(r, "case") / "log.seedParticles";
     EXPECT_EQ(std::stoll(csv.at(r, "particles")), seededTotal(seedLog));
     EXPECT_GT(std::stod(csv.at(r, "wallTime_s")), 0.0);
+    // CPU time of a one-thread run: positive and not above its wall time (2 % and 20 ms for the clocks).
+    EXPECT_GT(std::stod(csv.at(r, "cpuTime_s")), 0.0);
+    EXPECT_LE(std::stod(csv.at(r, "cpuTime_s")), 1.02 * std::stod(csv.at(r, "wallTime_s")) + 0.02);
     EXPECT_GT(std::stod(csv.at(r, "peakMemory_MB")), 1.0);
     // A relative error: finite and non-negative (its size is the case tests' business).
     const double error = std::stod(csv.at(r, "surgeFrontRmsRel"));

@@ -52,6 +52,19 @@ TEST(Diagnostics, CollectsAndThrows) {
   }
 }
 
+// A whole-file problem (line 0) is "file: message"; a message that already names its file keeps that
+// name once (the particle-file reader's errors start with the path).
+TEST(Diagnostics, WholeFileMessagesNameTheFileOnce) {
+  Diagnostics diag;
+  diag.error({"0/particles.vtp", 0}, "the case has no fluid particles");
+  diag.error({"0/particles.vtp", 0}, "0/particles.vtp: particle field 'p' is missing");
+  diag.error({"0/particles.vtp", 4}, "0/particles.vtpx is not the same file");
+  EXPECT_EQ(diag.format(),
+            "0/particles.vtp: the case has no fluid particles\n"
+            "0/particles.vtp: particle field 'p' is missing\n"
+            "0/particles.vtp:4: 0/particles.vtpx is not the same file\n");
+}
+
 TEST(SchemaRegistry, AddAndFind) {
   static const DictSchema a{"registryTestA", "", "", {}};
   SchemaRegistry& registry = SchemaRegistry::instance();
