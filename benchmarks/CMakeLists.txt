@@ -1,2 +1,3 @@
 add_subdirectory(caseBenchmark)
 add_subdirectory(kernels)
+add_subdirectory(modelCost)

@@ -4,14 +4,17 @@
 // all, the size of the paper's 16,856-particle solitary-wave run), dt = 0.01 s.
 // Each step also writes particles.vtp (the "output" phase). The peak resident memory of the process
 // (getrusage ru_maxrss) is printed at the end.
-// Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] [basis=linear|quadratic]
+// Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES|BoomerAMG] [spacing=0.05]
+//                      [basis=linear|quadratic]
 //        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis]
 // The scaling mode runs the same tank at about N1, N2, ... particles (dx = sqrt(40 m^2 / N),
 // dt = dx / (5 m/s)), each
 // size in a child process of its own so that its peak memory is its own, without output, and fits
 // the growth exponent p of the step time ~ N^p (log-log least squares). It prints the wall and the
 // CPU time per particle-step: on a machine shared with other jobs the CPU time of a 1-thread run is
-// the steadier figure.
+// the steadier figure. Both modes print the mean iterations of the pressure solve per step (1 for
+// the direct solvers); for the iterative ones the "LU share" is the share of the preconditioner
+// set-up (ILUT, AMG hierarchy) and the iterations.
 // Threads: OMP_NUM_THREADS. Prints figures; asserts nothing.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -95,6 +98,7 @@ struct RunResult {
   double stepSeconds = 0.0;     ///< wall time per step without output [s]
   double stepCpuSeconds = 0.0;  ///< CPU time per step, all threads [s]
   double serialShare = 0.0;     ///< part of the step in the serial sparse LU (factorisation, solve)
+  double iterations = 0.0;      ///< mean iterations of the pressure solve per step
   double setupSeconds = 0.0;    ///< building the solver and the warm-up step [s]
   double baselineMB = 0.0;      ///< peak memory before the particles were made [MB]
   double peakMB = 0.0;          ///< peak memory at the end [MB]
@@ -111,13 +115,15 @@ int breakdownMode(int steps, const std::string& solverWord, double dx, const std
   const auto outputDir = std::filesystem::temp_directory_path() / "mlpgrCaseBenchmark";
   std::filesystem::create_directories(outputDir);
   const int outputPhase = solver.timing().phase("output");
-  const double start = wallClockSeconds();
+  const double start = wallClockSeconds(), cpuStart = cpuSeconds();
+  double iterations = 0.0;
   for (int s = 1; s <= steps; ++s) {
     solver.solveStep(s * stepSize, stepSize);
+    iterations += solver.lastStep().solve.iterations;
     ScopedTimer timer(solver.timing(), outputPhase);
     solver.write(outputDir, (s + 1) * stepSize, io::vtk::Format::Binary);
   }
-  const double wall = wallClockSeconds() - start;
+  const double wall = wallClockSeconds() - start, cpu = cpuSeconds() - cpuStart;
   std::filesystem::remove_all(outputDir);
   const double n = static_cast<double>(solver.particleCount());
   const double particleSteps = steps * n;
@@ -129,6 +135,10 @@ int breakdownMode(int steps, const std::string& solverWord, double dx, const std
                 1e6 * t.seconds()[k] / particleSteps);
   std::printf("  %-14s %8.3f us/particle-step  (%.3f s per step)\n", "total", 1e6 * wall / particleSteps,
               wall / steps);
+  std::printf("  %-14s %8.3f us/particle-step  (CPU time, all threads; the phases above are wall time)\n",
+              "total CPU", 1e6 * cpu / particleSteps);
+  std::printf("  %-14s %8.1f per step (last relative residual %.2e)\n", "solver iters", iterations / steps,
+              solver.lastStep().solve.relativeResidual);
   const double peak = peakMemoryMB();
   std::printf("  peak memory    %8.1f MB (ru_maxrss), %.0f MB at start: %.2f KB/particle\n", peak, baseline,
               1024.0 * (peak - baseline) / n);
@@ -157,7 +167,11 @@ RunResult timedRun(double targetParticles, int steps, const std::string& solverW
   solver.timing().reset();
   r.setupSeconds = wallClockSeconds() - setupStart;
   const double start = wallClockSeconds(), cpuStart = cpuSeconds();
-  for (int s = 1; s <= steps; ++s) solver.solveStep(s * dt, dt);
+  for (int s = 1; s <= steps; ++s) {
+    solver.solveStep(s * dt, dt);
+    r.iterations += solver.lastStep().solve.iterations;
+  }
+  r.iterations /= steps;
   r.stepSeconds = (wallClockSeconds() - start) / steps;
   r.stepCpuSeconds = (cpuSeconds() - cpuStart) / steps;
   r.serialShare = luShare(solver.timing());
@@ -233,8 +247,8 @@ int scalingMode(const std::vector<double>& sizes, int steps, const std::string& 
       "%s, %s basis, "
       "%d thread(s), no output\n",
       tankLength, tankDepth, scalingSpeed, steps, solverWord.c_str(), basis.c_str(), threadCount());
-  std::printf("%10s %9s %10s %12s %12s %12s %9s %10s %12s\n", "particles", "dx [m]", "setup [s]", "step [s]",
-              "us/p-step", "cpu us/p-s", "LU share", "peak [MB]", "KB/particle");
+  std::printf("%10s %9s %10s %12s %12s %12s %9s %7s %10s %12s\n", "particles", "dx [m]", "setup [s]",
+              "step [s]", "us/p-step", "cpu us/p-s", "LU share", "iters", "peak [MB]", "KB/particle");
   std::vector<double> counts, stepTimes;
   for (double target : sizes) {
     RunResult r;
@@ -243,9 +257,9 @@ int scalingMode(const std::vector<double>& sizes, int steps, const std::string& 
       break;
     }
     const double n = static_cast<double>(r.particles);
-    std::printf("%10zu %9.5f %10.2f %12.4f %12.3f %12.3f %9.3f %10.1f %12.3f\n", r.particles,
+    std::printf("%10zu %9.5f %10.2f %12.4f %12.3f %12.3f %9.3f %7.1f %10.1f %12.3f\n", r.particles,
                 std::sqrt(tankLength * tankDepth / target), r.setupSeconds, r.stepSeconds,
-                1e6 * r.stepSeconds / n, 1e6 * r.stepCpuSeconds / n, r.serialShare, r.peakMB,
+                1e6 * r.stepSeconds / n, 1e6 * r.stepCpuSeconds / n, r.serialShare, r.iterations, r.peakMB,
                 1024.0 * (r.peakMB - r.baselineMB) / n);
     std::fflush(stdout);
     counts.push_back(n);
@@ -264,7 +278,7 @@ int scalingMode(const std::vector<double>& sizes, int steps, const std::string& 
 
 void printUsage() {
   std::printf(
-      "Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES] [spacing=0.05] "
+      "Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES|BoomerAMG] [spacing=0.05] "
       "[basis=linear|quadratic]\n"
       "       caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis]\n"
       "Prints microseconds per particle-step with the breakdown and the peak memory; -scaling runs the\n"

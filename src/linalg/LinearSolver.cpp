@@ -13,10 +13,9 @@ namespace {
 
 const std::vector<std::pair<std::string, SolverKind>>& solverWords() {
   static const std::vector<std::pair<std::string, SolverKind>> words = {
-      {"UMFPACK", SolverKind::UmfPack},
-      {"KLU", SolverKind::Klu},
-      {"BiCGSTAB", SolverKind::BiCgStab},
-      {"GMRES", SolverKind::Gmres},
+      {"UMFPACK", SolverKind::UmfPack},     {"KLU", SolverKind::Klu},
+      {"BiCGSTAB", SolverKind::BiCgStab},   {"GMRES", SolverKind::Gmres},
+      {"BoomerAMG", SolverKind::BoomerAmg},
   };
   return words;
 }
@@ -48,6 +47,7 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverConfig& config)
     case SolverKind::Klu: return detail::makeKluSolver();
     case SolverKind::BiCgStab: return detail::makeBiCgStabSolver(config);
     case SolverKind::Gmres: return detail::makeGmresSolver(config);
+    case SolverKind::BoomerAmg: return detail::makeBoomerAmgSolver(config);
   }
   throw InputError("unknown linear solver kind");
 }

@@ -12,15 +12,15 @@ namespace mlpgr::linalg {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using Vector = Eigen::VectorXd;
 
-enum class SolverKind { UmfPack, Klu, BiCgStab, Gmres };
+enum class SolverKind { UmfPack, Klu, BiCgStab, Gmres, BoomerAmg };
 
 struct LinearSolverConfig {
   SolverKind kind = SolverKind::UmfPack;
-  double tolerance = 1e-10;  ///< relative residual for Krylov solvers
-  int maxIterations = 1000;  ///< Krylov iterations
+  double tolerance = 1e-10;  ///< relative residual for Krylov solvers (BiCGSTAB, GMRES, BoomerAMG)
+  int maxIterations = 1000;  ///< Krylov iterations (BoomerAMG: preconditioned GMRES iterations)
   double ilutDropTolerance = 1e-4;
   int ilutFillFactor = 10;
-  int gmresRestart = 50;
+  int gmresRestart = 50;  ///< restart length of GMRES (ILUT) and of BoomerAMG's GMRES
 };
 
 /// Statistics of the last solve, logged every step.
@@ -51,9 +51,13 @@ class LinearSolver {
   int factorisationCount_ = 0;
 };
 
+/// Throws InputError for an invalid config, or for BoomerAmg when the build has no hypre.
 std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverConfig& config);
-/// "UMFPACK" -> UmfPack etc.; the dictionary words are UMFPACK, KLU, BiCGSTAB, GMRES.
+/// "UMFPACK" -> UmfPack etc.; the dictionary words are UMFPACK, KLU, BiCGSTAB, GMRES, BoomerAMG
+/// (listed even when the build has no hypre, so that a case asking for it gets a clear error).
 SolverKind solverKindFromWord(const std::string& word);
 std::vector<std::string> solverKindWords();
+/// True when the build has the hypre BoomerAMG backend (CMake found libhypre-dev).
+bool boomerAmgAvailable();
 
 }  // namespace mlpgr::linalg

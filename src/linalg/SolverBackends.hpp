@@ -12,6 +12,8 @@ std::unique_ptr<LinearSolver> makeUmfPackSolver();
 std::unique_ptr<LinearSolver> makeKluSolver();
 std::unique_ptr<LinearSolver> makeBiCgStabSolver(const LinearSolverConfig& config);
 std::unique_ptr<LinearSolver> makeGmresSolver(const LinearSolverConfig& config);
+/// hypre GMRES preconditioned by BoomerAMG (HypreSolver.cpp); InputError when built without hypre.
+std::unique_ptr<LinearSolver> makeBoomerAmgSolver(const LinearSolverConfig& config);
 
 /// |A x - b| / |b|, or |A x - b| when b = 0 (dimensionless / units of b).
 double relativeResidual(const SparseMatrix& A, const Vector& x, const Vector& b);

@@ -22,13 +22,35 @@ struct Top {
   double x = 0.0;
   double z = -std::numeric_limits<double>::infinity();
   bool found = false;
-  void offer(const Vec2& r) {
-    if (found && r.y() <= z) return;
-    x = r.x();
-    z = r.y();
-    found = true;
-  }
 };
+
+/// Fluid particles of one side of a gauge line (indices into the set), highest first once sorted.
+using SideParticles = std::vector<std::size_t>;
+
+/// True when particle i has at least two other fluid particles within `radius`: a jet or a tongue,
+/// even one particle thick, has them along it; a detached drop or pair of drops does not.
+bool attachedToWater(const ParticleSet& set, std::size_t i, double radius) {
+  const double r2 = radius * radius;
+  int near = 0;
+  for (std::size_t j = 0; j < set.size() && near < 2; ++j)
+    if (j != i && particles::isFluid(set.kind[j]) && (set.position[j] - set.position[i]).squaredNorm() < r2)
+      ++near;
+  return near >= 2;
+}
+
+/// The highest particle of a side that is attached to the water (drops thrown above the gauge do
+/// not count); none when the side is empty.
+Top topOf(const ParticleSet& set, SideParticles& side, double radius) {
+  std::sort(side.begin(), side.end(),
+            [&](std::size_t a, std::size_t b) { return set.position[a].y() > set.position[b].y(); });
+  Top top;
+  for (std::size_t i : side)
+    if (attachedToWater(set, i, radius)) {
+      top = {set.position[i].x(), set.position[i].y(), true};
+      break;
+    }
+  return top;
+}
 }  // namespace
 
 namespace {
@@ -51,7 +73,7 @@ std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
   std::vector<double> sorted;
   for (std::size_t g : order) sorted.push_back(xs[g]);
-  std::vector<Top> left(xs.size()), right(xs.size());
+  std::vector<SideParticles> left(xs.size()), right(xs.size());
   const double window = halfWidth * (1.0 - 1e-9);  // a column exactly halfWidth away stays out
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!particles::isFluid(set.kind[i])) continue;
@@ -61,11 +83,15 @@ std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<
     for (auto it = first; it != sorted.end() && *it < r.x() + window; ++it) {
       const std::size_t g = order[static_cast<std::size_t>(it - sorted.begin())];
       if (!(std::abs(r.x() - xs[g]) < window)) continue;
-      (r.x() <= xs[g] ? left[g] : right[g]).offer(r);
+      (r.x() <= xs[g] ? left[g] : right[g]).push_back(i);
     }
   }
+  // Neighbours are looked for within 1.5 spacings (the default half-width is one spacing).
+  const double attachRadius = 1.5 * halfWidth / gaugeHalfWidthFactor;
   std::vector<double> heights(xs.size());
-  for (std::size_t g = 0; g < xs.size(); ++g) heights[g] = interpolated(left[g], right[g], xs[g], halfWidth);
+  for (std::size_t g = 0; g < xs.size(); ++g)
+    heights[g] =
+        interpolated(topOf(set, left[g], attachRadius), topOf(set, right[g], attachRadius), xs[g], halfWidth);
   return heights;
 }
 

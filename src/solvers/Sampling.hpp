@@ -31,7 +31,9 @@ inline constexpr double probeRadiusFactor = 2.1;
 /// in the window. With halfWidth = dx (the default) on a lattice the two are the tops of the
 /// neighbouring columns, and the result is continuous in x. Under an overturning wave (the line crosses the
 /// surface several times) it is the highest crossing: the top of the plunging tongue, not the
-/// water level below it; a detached drop inside the window counts as fluid.
+/// water level below it (a tongue has fluid along it). A detached drop or pair of drops above the
+/// water (a particle with fewer than two other fluid particles within 1.5 spacings) does not count:
+/// a drop thrown over a gauge made one-sample spikes of +1.4 m on a 0.3 m solitary wave.
 double surfaceElevation(const particles::ParticleSet& set, double x, double halfWidth);
 /// surfaceElevation() at every x of `xs` in one pass over the particles (O(N log G)).
 std::vector<double> surfaceElevations(const particles::ParticleSet& set, const std::vector<double>& xs,

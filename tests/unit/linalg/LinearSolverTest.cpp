@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -147,9 +148,15 @@ TEST_P(EveryBackend, SolveBeforeComputeThrows) {
   EXPECT_THROW(solver->solve(Vector::Ones(4), x), NumericalError);
 }
 
+/// The backends of this build: BoomerAMG only when CMake found hypre.
+std::vector<SolverKind> availableKinds(std::vector<SolverKind> kinds) {
+  if (boomerAmgAvailable()) kinds.push_back(SolverKind::BoomerAmg);
+  return kinds;
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend,
-                         ::testing::Values(SolverKind::UmfPack, SolverKind::Klu, SolverKind::BiCgStab,
-                                           SolverKind::Gmres),
+                         ::testing::ValuesIn(availableKinds({SolverKind::UmfPack, SolverKind::Klu,
+                                                             SolverKind::BiCgStab, SolverKind::Gmres})),
                          kindName);
 
 class KrylovBackend : public ::testing::TestWithParam<SolverKind> {};
@@ -159,7 +166,7 @@ TEST_P(KrylovBackend, NonConvergenceWithinMaxIterationsThrows) {
   LinearSolverConfig config = configFor(GetParam());
   config.maxIterations = 1;
   config.tolerance = 1e-14;
-  config.ilutDropTolerance = 0.1;  // a weak preconditioner: one iteration cannot reach 1e-14
+  config.ilutDropTolerance = 0.1;  // a weak ILUT (BoomerAMG ignores it): one iteration cannot reach 1e-14
   config.ilutFillFactor = 1;
   auto solver = makeLinearSolver(config);
   solver->compute(A);
@@ -187,11 +194,137 @@ TEST_P(KrylovBackend, ExactInitialGuessNeedsNoIteration) {
   EXPECT_LT(relativeError(x, xExact), 1e-15);
 }
 
-INSTANTIATE_TEST_SUITE_P(Krylov, KrylovBackend, ::testing::Values(SolverKind::BiCgStab, SolverKind::Gmres),
+INSTANTIATE_TEST_SUITE_P(Krylov, KrylovBackend,
+                         ::testing::ValuesIn(availableKinds({SolverKind::BiCgStab, SolverKind::Gmres})),
                          kindName);
 
+/// The pressure matrix's Dirichlet rows: the top row of nodes (the "free surface") becomes identity
+/// rows p = 0, as PressureEquation writes them, in the convection-diffusion matrix.
+SparseMatrix withDirichletTopRow(const SparseMatrix& A, int n) {
+  SparseMatrix B = A;
+  const int firstTop = n * (n - 1);
+  B.prune([firstTop](Eigen::Index row, Eigen::Index, double) { return row < firstTop; });
+  for (int row = firstTop; row < n * n; ++row) B.coeffRef(row, row) = 1.0;
+  B.makeCompressed();
+  return B;
+}
+
+LinearSolverConfig boomerAmgConfig() { return configFor(SolverKind::BoomerAmg); }
+
+/// GMRES iterations of one BoomerAMG solve of the n x n convection-diffusion system from x = 0.
+int coldIterations(int n) {
+  const SparseMatrix A = convectionDiffusion(n);
+  auto solver = makeLinearSolver(boomerAmgConfig());
+  solver->compute(A);
+  Vector x;
+  return solver->solve(A * exactSolution(A.rows()), x).iterations;
+}
+
+class BoomerAmg : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!boomerAmgAvailable()) GTEST_SKIP() << "built without hypre (libhypre-dev)";
+  }
+};
+
+TEST_F(BoomerAmg, MatchesTheDirectSolverOnAPressureLikeSystem) {
+  const SparseMatrix A = withDirichletTopRow(convectionDiffusion(), kGrid);
+  Vector b = A * exactSolution(A.rows());
+  b.tail(kGrid).setZero();  // p = 0 on the Dirichlet rows
+  auto lu = makeLinearSolver(configFor(SolverKind::UmfPack));
+  lu->compute(A);
+  Vector reference;
+  lu->solve(b, reference);
+  auto amg = makeLinearSolver(boomerAmgConfig());
+  amg->compute(A);
+  Vector x;
+  const SolveStats stats = amg->solve(b, x);
+  EXPECT_TRUE(stats.converged);
+  EXPECT_LE(stats.relativeResidual, 1e-10);
+  // Residual 1e-10 and cond(A) ~ 1e3 bound the difference to the LU solution by ~1e-7.
+  EXPECT_LT(relativeError(x, reference), 1e-6);
+  EXPECT_LT(x.tail(kGrid).cwiseAbs().maxCoeff(), 1e-9 * reference.cwiseAbs().maxCoeff());
+}
+
+TEST_F(BoomerAmg, WarmStartNeedsFewerIterations) {
+  const SparseMatrix A = convectionDiffusion();
+  const Vector xExact = exactSolution(A.rows());
+  const Vector b = A * xExact;
+  auto solver = makeLinearSolver(boomerAmgConfig());
+  solver->compute(A);
+  Vector cold;
+  const int coldCount = solver->solve(b, cold).iterations;
+  // A guess 1e-6 (relative) from the solution: GMRES has to reduce the residual by ~1e-4 instead of
+  // 1e-10, so it must need strictly fewer iterations (the previous step's pressure is such a guess).
+  Vector warm = xExact + 1e-6 * exactSolution(A.rows(), 2.0);
+  const SolveStats stats = solver->solve(b, warm);
+  EXPECT_TRUE(stats.converged);
+  EXPECT_GE(stats.iterations, 1);
+  EXPECT_LT(stats.iterations, coldCount);
+  EXPECT_LT(relativeError(warm, xExact), 1e-6);
+}
+
+TEST_F(BoomerAmg, RepeatedSolvesAfterOneComputeGiveTheSameIterations) {
+  const SparseMatrix A = convectionDiffusion();
+  auto solver = makeLinearSolver(boomerAmgConfig());
+  solver->compute(A);
+  std::vector<int> iterations;
+  for (int k = 0; k < 4; ++k) {
+    const Vector xExact = exactSolution(A.rows(), 0.9 * k);
+    Vector x;
+    const SolveStats stats = solver->solve(A * xExact, x);
+    EXPECT_LT(relativeError(x, xExact), 1e-6) << "right-hand side " << k;
+    iterations.push_back(stats.iterations);
+  }
+  // The same hierarchy serves every solve: similar right-hand sides need about the same work (a
+  // set-up corrupted by a previous solve would show up here as divergence or many more iterations).
+  const auto [fewest, most] = std::minmax_element(iterations.begin(), iterations.end());
+  EXPECT_LE(*most, *fewest + 3);
+  EXPECT_EQ(solver->factorisationCount(), 1);
+}
+
+TEST_F(BoomerAmg, IterationsBarelyGrowWithTheGridSize) {
+  // Multigrid's point: the iteration count is about independent of the mesh (ILUT's grows as 1/h).
+  // 16 times the unknowns may cost at most twice the iterations plus two.
+  const int small = coldIterations(40);
+  const int large = coldIterations(160);
+  EXPECT_LE(large, 2 * small + 2) << small << " iterations at 40 x 40, " << large << " at 160 x 160";
+}
+
+TEST_F(BoomerAmg, ZeroDiagonalIsReportedBeforeTheSetUp) {
+  // A zero diagonal in a non-zero row need not be singular, but the AMG smoothers divide by it.
+  SparseMatrix A = convectionDiffusion(10);
+  A.coeffRef(5, 5) = 0.0;  // stays a stored entry
+  auto solver = makeLinearSolver(boomerAmgConfig());
+  try {
+    solver->compute(A);
+    FAIL() << "expected NumericalError";
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("GMRES/BoomerAMG: zero diagonal in row 5"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST_F(BoomerAmg, NameSaysKrylovAndPreconditioner) {
+  EXPECT_EQ(makeLinearSolver(boomerAmgConfig())->name(), "GMRES/BoomerAMG");
+}
+
+TEST(BoomerAmgAvailability, WithoutHypreTheErrorNamesThePackage) {
+  if (boomerAmgAvailable()) {
+    EXPECT_NO_THROW(makeLinearSolver(boomerAmgConfig()));
+    return;
+  }
+  try {
+    makeLinearSolver(boomerAmgConfig());
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("libhypre-dev"), std::string::npos) << error.what();
+  }
+}
+
 TEST(SolverKindWords, RoundTrip) {
-  const std::vector<std::string> expected = {"UMFPACK", "KLU", "BiCGSTAB", "GMRES"};
+  // BoomerAMG is listed in every build (without hypre it is an InputError when used, below).
+  const std::vector<std::string> expected = {"UMFPACK", "KLU", "BiCGSTAB", "GMRES", "BoomerAMG"};
   EXPECT_EQ(solverKindWords(), expected);
   for (const auto& word : solverKindWords()) {
     const SolverKind kind = solverKindFromWord(word);
@@ -199,6 +332,7 @@ TEST(SolverKindWords, RoundTrip) {
   }
   EXPECT_EQ(solverKindFromWord("KLU"), SolverKind::Klu);
   EXPECT_EQ(solverKindFromWord("GMRES"), SolverKind::Gmres);
+  EXPECT_EQ(solverKindFromWord("BoomerAMG"), SolverKind::BoomerAmg);
 }
 
 TEST(SolverKindWords, UnknownWordListsTheChoices) {
@@ -206,7 +340,8 @@ TEST(SolverKindWords, UnknownWordListsTheChoices) {
     solverKindFromWord("CG");
     FAIL() << "expected InputError";
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "unknown linear solver 'CG'; valid choices: UMFPACK, KLU, BiCGSTAB, GMRES");
+    EXPECT_STREQ(error.what(),
+                 "unknown linear solver 'CG'; valid choices: UMFPACK, KLU, BiCGSTAB, GMRES, BoomerAMG");
   }
 }
 

@@ -96,11 +96,27 @@ TEST(SurfaceElevation, ManyGaugesInOnePassEqualOneAtATime) {
 }
 
 TEST(SurfaceElevation, OverturningWaveGivesTheHighestCrossing) {
-  // Water up to z = 0.5 and a tongue of fluid at z = 0.9 above the same line: the top of the tongue.
+  // Water up to z = 0.5 and a tongue of fluid one particle thick at z = 0.9 reaching over the same
+  // line: the top of the tongue.
   particles::ParticleSet set;
   for (int j = 1; j <= 25; ++j) set.add(Vec2(1.0, j * dx), Kind::Inner);
-  set.add(Vec2(1.0, 0.9), Kind::FreeSurface);
+  for (int i = -5; i <= 5; ++i) set.add(Vec2(1.0 + i * dx, 0.9), Kind::FreeSurface);
   EXPECT_DOUBLE_EQ(surfaceElevation(set, 1.0, dx), 0.9);
+}
+
+TEST(SurfaceElevation, DetachedDropsAboveTheWaterDoNotCount) {
+  // Water columns up to z = 0.5 on both sides of the gauge, then a single drop and a pair of drops
+  // high above it (fewer than two other fluid particles within 1.5 dx): the gauge reads the water.
+  particles::ParticleSet set;
+  for (double x : {1.0 - 0.5 * dx, 1.0 + 0.5 * dx})
+    for (int j = 1; j <= 25; ++j) set.add(Vec2(x, j * dx), Kind::Inner);
+  set.add(Vec2(1.0, 1.5), Kind::FreeSurface);
+  set.add(Vec2(1.0 - 0.3 * dx, 1.2), Kind::FreeSurface);
+  set.add(Vec2(1.0 + 0.6 * dx, 1.2), Kind::FreeSurface);
+  EXPECT_DOUBLE_EQ(surfaceElevation(set, 1.0, dx), 25 * dx);
+  // A third particle next to the pair makes it a small body of water: it counts.
+  set.add(Vec2(1.0 + 0.15 * dx, 1.2 + 0.8 * dx), Kind::FreeSurface);
+  EXPECT_NEAR(surfaceElevation(set, 1.0, dx), 1.2 + 0.8 * dx, 0.5 * dx);
 }
 
 /// Lattice particles in [0, 1] x [0, 1] jittered by up to 0.3 dx, walls on the sides with the
