@@ -195,20 +195,11 @@ class BoomerAmgSolver final : public LinearSolver {
   SolveStats solve(const Vector& b, Vector& x) override {
     requireComputed(matrix_, b, kName);
     if (x.size() != b.size()) x = Vector::Zero(b.size());
-    SolveStats stats;
     if (b.norm() == 0.0) x.setZero();  // the exact solution; hypre's relative test needs |b| > 0
-    stats.relativeResidual = relativeResidual(*matrix_, x, b);
     rhs_.assign(indices_, b.data());
-    while (stats.relativeResidual > config_.tolerance && stats.iterations < config_.maxIterations) {
-      const int passIterations = runGmres(config_.maxIterations - stats.iterations, x);
-      stats.iterations += passIterations;
-      stats.relativeResidual = relativeResidual(*matrix_, x, b);
-      if (!std::isfinite(stats.relativeResidual)) throw notConverged(stats, "the iterate is not finite");
-      if (passIterations == 0) break;  // hypre sees no work left: stagnation, do not loop forever
-    }
-    if (stats.relativeResidual > config_.tolerance) throw notConverged(stats, "not converged");
-    stats.converged = true;
-    return stats;
+    return iterateToTolerance(*matrix_, b, x, config_, kName, [&](int remaining, double, Vector& guess) {
+      return runGmres(remaining, guess);
+    });
   }
 
   std::string name() const override { return kName; }
@@ -305,14 +296,6 @@ class BoomerAmgSolver final : public LinearSolver {
     HYPRE_ParCSRGMRESGetNumIterations(krylov_, &iterations);
     solution_.copyTo(indices_, x.data());
     return iterations;
-  }
-
-  NumericalError notConverged(const SolveStats& stats, const std::string& what) const {
-    std::ostringstream message;
-    message << kName << ": " << what << " after " << stats.iterations << " iterations (maxIterations "
-            << config_.maxIterations << "), relative residual " << stats.relativeResidual << " > tolerance "
-            << config_.tolerance;
-    return NumericalError(message.str());
   }
 
   void destroySolvers() {

@@ -60,34 +60,18 @@ class KrylovSolver final : public LinearSolver {
   SolveStats solve(const Vector& b, Vector& x) override {
     requireComputed(matrix_, b, name_);
     if (x.size() != b.size()) x = Vector::Zero(b.size());
-    SolveStats stats;
-    stats.relativeResidual = relativeResidual(*matrix_, x, b);
-    while (stats.relativeResidual > config_.tolerance && stats.iterations < config_.maxIterations) {
-      solver_.setMaxIterations(config_.maxIterations - stats.iterations);
-      solver_.setTolerance(passTolerance(solver_, config_.tolerance, stats.relativeResidual));
-      x = solver_.solveWithGuess(b, x);
-      const int passIterations = static_cast<int>(solver_.iterations());
-      stats.iterations += passIterations;
-      stats.relativeResidual = relativeResidual(*matrix_, x, b);
-      if (!std::isfinite(stats.relativeResidual)) throw notConverged(stats, "the iterate is not finite");
-      if (passIterations == 0) break;  // Eigen sees no work left: stagnation, do not loop forever
-    }
-    if (stats.relativeResidual > config_.tolerance) throw notConverged(stats, "not converged");
-    stats.converged = true;
-    return stats;
+    return iterateToTolerance(*matrix_, b, x, config_, name_,
+                              [&](int remaining, double residual, Vector& guess) {
+                                solver_.setMaxIterations(remaining);
+                                solver_.setTolerance(passTolerance(solver_, config_.tolerance, residual));
+                                guess = solver_.solveWithGuess(b, guess);
+                                return static_cast<int>(solver_.iterations());
+                              });
   }
 
   std::string name() const override { return name_; }
 
  private:
-  NumericalError notConverged(const SolveStats& stats, const std::string& what) const {
-    std::ostringstream message;
-    message << name_ << ": " << what << " after " << stats.iterations << " iterations (maxIterations "
-            << config_.maxIterations << "), relative residual " << stats.relativeResidual << " > tolerance "
-            << config_.tolerance;
-    return NumericalError(message.str());
-  }
-
   LinearSolverConfig config_;
   std::string name_;
   EigenKrylov solver_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 #include "core/Error.hpp"
@@ -73,6 +74,15 @@ double relativeResidual(const SparseMatrix& A, const Vector& x, const Vector& b)
   const double residual = (A * x - b).norm();
   const double bNorm = b.norm();
   return bNorm > 0.0 ? residual / bNorm : residual;
+}
+
+NumericalError krylovNotConverged(const std::string& solverName, const LinearSolverConfig& config,
+                                  const SolveStats& stats, const std::string& what) {
+  std::ostringstream message;
+  message << solverName << ": " << what << " after " << stats.iterations << " iterations (maxIterations "
+          << config.maxIterations << "), relative residual " << stats.relativeResidual << " > tolerance "
+          << config.tolerance;
+  return NumericalError(message.str());
 }
 
 void requireSquare(const SparseMatrix& A, const std::string& solverName) {

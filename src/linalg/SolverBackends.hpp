@@ -1,9 +1,11 @@
 #pragma once
 // Internal to linalg: the concrete backends behind makeLinearSolver() and the helpers they share.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/Error.hpp"
 #include "linalg/LinearSolver.hpp"
 
 namespace mlpgr::linalg::detail {
@@ -23,6 +25,34 @@ void requireSquare(const SparseMatrix& A, const std::string& solverName);
 
 /// Throws NumericalError unless compute() succeeded and b has A's size.
 void requireComputed(const SparseMatrix* A, const Vector& b, const std::string& solverName);
+
+/// "<solver>: <what> after N iterations (maxIterations M), relative residual r > tolerance t".
+NumericalError krylovNotConverged(const std::string& solverName, const LinearSolverConfig& config,
+                                  const SolveStats& stats, const std::string& what);
+
+/// The restart loop of the Krylov backends, judged on the true residual: runs
+/// `pass(remaining, residual, x)` (one pass of the method from the guess x with at most `remaining`
+/// iterations, given the current relative residual; returns the iterations it took, 0 when it sees
+/// nothing left to do) until |A x - b| / |b| <= config.tolerance or config.maxIterations are used.
+/// Throws krylovNotConverged() when the iterate is not finite or the tolerance is not reached.
+template <class Pass>
+SolveStats iterateToTolerance(const SparseMatrix& A, const Vector& b, Vector& x,
+                              const LinearSolverConfig& config, const std::string& solverName, Pass&& pass) {
+  SolveStats stats;
+  stats.relativeResidual = relativeResidual(A, x, b);
+  while (stats.relativeResidual > config.tolerance && stats.iterations < config.maxIterations) {
+    const int passIterations = pass(config.maxIterations - stats.iterations, stats.relativeResidual, x);
+    stats.iterations += passIterations;
+    stats.relativeResidual = relativeResidual(A, x, b);
+    if (!std::isfinite(stats.relativeResidual))
+      throw krylovNotConverged(solverName, config, stats, "the iterate is not finite");
+    if (passIterations == 0) break;  // the method sees no work left: stagnation, do not loop forever
+  }
+  if (stats.relativeResidual > config.tolerance)
+    throw krylovNotConverged(solverName, config, stats, "not converged");
+  stats.converged = true;
+  return stats;
+}
 
 /// "pressure matrix is singular (<solver>: <reason>)".
 std::string singularMessage(const std::string& solverName, const std::string& reason);
