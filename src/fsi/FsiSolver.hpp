@@ -30,6 +30,7 @@ class FsiSolver : public solvers::SolverModule {
   std::vector<const io::Dictionary*> dictionaries() const override;
   const particles::ParticleSet* particleSet() const override { return fluid_.particleSet(); }
   double particleSpacing() const override { return fluid_.particleSpacing(); }
+  bool multigridPressureSolver() const override { return fluid_.multigridPressureSolver(); }
 
   const method::FluidSolver& fluid() const { return fluid_; }
   const waves::WaveMaker* waveMaker() const { return waveMaker_.get(); }

@@ -50,6 +50,9 @@ class FluidSolver : public solvers::SolverModule {
   std::vector<const io::Dictionary*> dictionaries() const override;
   const particles::ParticleSet* particleSet() const override { return &set_; }
   double particleSpacing() const override { return dx_; }
+  bool multigridPressureSolver() const override {
+    return config_.solution.solver.kind == linalg::SolverKind::BoomerAmg;
+  }
 
   /// solveStep() in the three parts the NSCP coupling iterates between (paper Table 1): beginStep
   /// predicts, moves the boundaries, finds neighbours and the surface, assembles and factorises A;
@@ -113,7 +116,7 @@ class FluidSolver : public solvers::SolverModule {
       movePosition_, boundaryNormal_;
   std::vector<std::uint8_t> active_;
   std::unique_ptr<ParticleShifting> shifting_;
-  std::vector<Vec2> separation_;  ///< position corrections of separateCloseParticles()
+  std::vector<Vec2> separation_;     ///< position corrections of separateCloseParticles()
   std::vector<double> compression_;  ///< max(0, n*/n0 - 1) per particle (densityWeight > 0)
   double referenceDensity_ = 0.0;    ///< n0: particle number density of the initial interior
   linalg::Vector pressure_;

@@ -215,7 +215,8 @@ void printDryRun(const CaseSetup& setup) {
   const double n = static_cast<double>(module.particleCount());
   const StepPlan plan = planSteps(setup);
   const int threads = threadCount();
-  const double micros = microsPerParticleStep(n, threads);
+  const CostTable table = module.multigridPressureSolver() ? CostTable::Multigrid : CostTable::DirectLu;
+  const double micros = microsPerParticleStep(n, threads, table);
   Log::info("\nDry run (nothing is run or written):");
   Log::info("  particles       " + particleCounts(module));
   if (module.particleSpacing() > 0.0)
@@ -235,7 +236,7 @@ void printDryRun(const CaseSetup& setup) {
     Log::info("  time dirs       " + std::to_string(plan.writes) + " written, about " +
               megabytes(static_cast<double>(plan.writes) * timeDirectoryBytes(n)) + " on disk");
   }
-  Log::info("  peak memory     about " + megabytes(peakMemoryBytes(n)));
+  Log::info("  peak memory     about " + megabytes(peakMemoryBytes(n, table)));
   Log::info("  cost            " + formatted("%.3g", micros) + " us/particle-step on " +
             std::to_string(threads) + " thread(s)");
   if (plan.bounded) {
@@ -243,7 +244,7 @@ void printDryRun(const CaseSetup& setup) {
     Log::info("  run time        about " + formatClock(seconds) + " (" + formatted("%.3g", seconds) +
               " s) for the steps alone; writing and function objects add to it");
   }
-  Log::info("  cost model      " + costModelSource());
+  Log::info("  cost model      " + costModelSource(table));
 }
 
 }  // namespace

@@ -60,6 +60,8 @@ class SolverModule {
   virtual const particles::ParticleSet* particleSet() const { return nullptr; }
   /// The particle spacing dx [m]; 0 if the module has no particles.
   virtual double particleSpacing() const { return 0.0; }
+  /// True when the pressure equation is solved by algebraic multigrid (the dry run's cost table).
+  virtual bool multigridPressureSolver() const { return false; }
 
   /// The dictionaries read() parsed and keeps alive, so that the loop and checkCase can report
   /// entries nothing used (an error). Default: none (the module checks its own).

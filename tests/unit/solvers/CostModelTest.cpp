@@ -14,23 +14,37 @@ namespace {
 
 using namespace mlpgr::solvers;
 
+// Both measured tables: the sparse LU (UMFPACK) and algebraic multigrid (BoomerAMG).
+const CostTable tables[] = {CostTable::DirectLu, CostTable::Multigrid};
+
 TEST(CostModel, OneThreadReproducesTheSamples) {
-  ASSERT_GE(costSamples().size(), 2u);
-  for (const CostSample& s : costSamples()) {
-    EXPECT_NEAR(microsPerParticleStep(s.particles, 1), s.microsOneThread, 1e-9 * s.microsOneThread);
-    // The fixed part (N = 0) plus the sample's memory per particle.
-    const double perParticle = (peakMemoryBytes(s.particles) - peakMemoryBytes(0.0)) / s.particles;
-    EXPECT_NEAR(perParticle, 1024.0 * s.kilobytesPerParticle, 1e-9 * perParticle);
+  for (CostTable t : tables) {
+    ASSERT_GE(costSamples(t).size(), 2u);
+    for (const CostSample& s : costSamples(t)) {
+      EXPECT_NEAR(microsPerParticleStep(s.particles, 1, t), s.microsOneThread, 1e-9 * s.microsOneThread);
+      // The fixed part (N = 0) plus the sample's memory per particle.
+      const double perParticle = (peakMemoryBytes(s.particles, t) - peakMemoryBytes(0.0, t)) / s.particles;
+      EXPECT_NEAR(perParticle, 1024.0 * s.kilobytesPerParticle, 1e-9 * perParticle);
+    }
   }
 }
 
+TEST(CostModel, TheTablesDiffer) {
+  // At 1e6 particles the measured multigrid step is about 4 times cheaper and uses less memory.
+  EXPECT_LT(microsPerParticleStep(1e6, 1, CostTable::Multigrid), 0.5 * microsPerParticleStep(1e6, 1));
+  EXPECT_LT(peakMemoryBytes(1e6, CostTable::Multigrid), peakMemoryBytes(1e6));
+  EXPECT_NE(costModelSource(CostTable::Multigrid), costModelSource());
+}
+
 TEST(CostModel, BetweenTwoSamplesTheCostLiesBetweenThem) {
-  const auto& s = costSamples();
-  for (std::size_t k = 1; k < s.size(); ++k) {
-    const double middle = std::sqrt(s[k - 1].particles * s[k].particles);
-    const double c = microsPerParticleStep(middle, 1);
-    EXPECT_GE(c, std::min(s[k - 1].microsOneThread, s[k].microsOneThread) - 1e-12);
-    EXPECT_LE(c, std::max(s[k - 1].microsOneThread, s[k].microsOneThread) + 1e-12);
+  for (CostTable t : tables) {
+    const auto& s = costSamples(t);
+    for (std::size_t k = 1; k < s.size(); ++k) {
+      const double middle = std::sqrt(s[k - 1].particles * s[k].particles);
+      const double c = microsPerParticleStep(middle, 1, t);
+      EXPECT_GE(c, std::min(s[k - 1].microsOneThread, s[k].microsOneThread) - 1e-12);
+      EXPECT_LE(c, std::max(s[k - 1].microsOneThread, s[k].microsOneThread) + 1e-12);
+    }
   }
 }
 

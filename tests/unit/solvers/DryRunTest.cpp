@@ -83,6 +83,15 @@ TEST_F(DryRun, CheckCaseAcceptsDryRunToo) {
   EXPECT_EQ(snapshot(runner_.dir()), before);
 }
 
+TEST_F(DryRun, MultigridSolverUsesItsOwnCostTable) {
+  // With pressureSolver BoomerAMG the dry run names the multigrid measurements, not UMFPACK's.
+  runner_.set("system/mlpgrSolution", "pressureSolver", "BoomerAMG");
+  ASSERT_EQ(runner_.run("mlpgrFsiFoam", "-dryRun"), 0) << "see " << runner_.dir() / "log.mlpgrFsiFoam";
+  const std::string log = readText(runner_.dir() / "log.mlpgrFsiFoam");
+  EXPECT_NE(log.find("BoomerAMG' (Release"), std::string::npos) << log;
+  EXPECT_EQ(log.find("(Release, UMFPACK"), std::string::npos) << log;
+}
+
 TEST_F(DryRun, HelpListsTheOption) {
   ASSERT_EQ(runner_.run("mlpgrFsiFoam", "-help"), 0);
   EXPECT_NE(readText(runner_.dir() / "log.mlpgrFsiFoam").find("-dryRun"), std::string::npos);
