@@ -101,9 +101,8 @@ double timeDirectoryBytes(double particles) {
 std::string costModelSource(CostTable table) {
   if (table == CostTable::Multigrid)
     return "measured 2026-12-13 with 'OMP_NUM_THREADS=1 caseBenchmark -scaling 1e4,...,1e6 3 BoomerAMG' "
-           "(Release, "
-           "linear basis, 40 m x 1 m tank, 2-vCPU AMD EPYC); threads > 1: Amdahl's law, the solver share "
-           "serial";
+           "(Release, linear basis, 40 m x 1 m tank, 2-vCPU AMD EPYC); "
+           "threads > 1: Amdahl's law, the solver share serial";
   return "measured 2026-12-12 with 'OMP_NUM_THREADS=1 caseBenchmark -scaling 1e3,...,1e6' (Release, UMFPACK, "
          "linear basis, 40 m x 1 m tank, 2-vCPU AMD EPYC; used for KLU and the ILUT Krylov solvers too); "
          "threads > 1: Amdahl's law, the LU share serial";

@@ -24,32 +24,34 @@ struct Top {
   bool found = false;
 };
 
-/// Fluid particles of one side of a gauge line (indices into the set), highest first once sorted.
-using SideParticles = std::vector<std::size_t>;
+/// Fluid particles (indices into the set) around one gauge line: `left` and `right` of it within the
+/// window, `nearby` within the window plus the attachment radius (where their neighbours can be).
+struct GaugeParticles {
+  std::vector<std::size_t> left, right, nearby;
+};
 
-/// True when particle i has at least two other fluid particles within `radius`: a jet or a tongue,
-/// even one particle thick, has them along it; a detached drop or pair of drops does not.
-bool attachedToWater(const ParticleSet& set, std::size_t i, double radius) {
+/// True when particle i has at least two other fluid particles of `nearby` within `radius`: a jet or
+/// a tongue, even one particle thick, has them along it; a detached drop or pair of drops does not.
+bool attachedToWater(const ParticleSet& set, std::size_t i, const std::vector<std::size_t>& nearby,
+                     double radius) {
   const double r2 = radius * radius;
   int near = 0;
-  for (std::size_t j = 0; j < set.size() && near < 2; ++j)
-    if (j != i && particles::isFluid(set.kind[j]) && (set.position[j] - set.position[i]).squaredNorm() < r2)
-      ++near;
-  return near >= 2;
+  for (std::size_t j : nearby) {
+    if (j != i && (set.position[j] - set.position[i]).squaredNorm() < r2) ++near;
+    if (near == 2) return true;
+  }
+  return false;
 }
 
-/// The highest particle of a side that is attached to the water (drops thrown above the gauge do
+/// The highest particle of `side` that is attached to the water (drops thrown above the gauge do
 /// not count); none when the side is empty.
-Top topOf(const ParticleSet& set, SideParticles& side, double radius) {
+Top topOf(const ParticleSet& set, std::vector<std::size_t>& side, const std::vector<std::size_t>& nearby,
+          double radius) {
   std::sort(side.begin(), side.end(),
             [&](std::size_t a, std::size_t b) { return set.position[a].y() > set.position[b].y(); });
-  Top top;
   for (std::size_t i : side)
-    if (attachedToWater(set, i, radius)) {
-      top = {set.position[i].x(), set.position[i].y(), true};
-      break;
-    }
-  return top;
+    if (attachedToWater(set, i, nearby, radius)) return {set.position[i].x(), set.position[i].y(), true};
+  return {};
 }
 }  // namespace
 
@@ -73,25 +75,30 @@ std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
   std::vector<double> sorted;
   for (std::size_t g : order) sorted.push_back(xs[g]);
-  std::vector<SideParticles> left(xs.size()), right(xs.size());
+  std::vector<GaugeParticles> gauges(xs.size());
   const double window = halfWidth * (1.0 - 1e-9);  // a column exactly halfWidth away stays out
+  // Neighbours are looked for within 1.5 spacings (the default half-width is one spacing).
+  const double attachRadius = 1.5 * halfWidth / gaugeHalfWidthFactor;
+  const double reach = window + attachRadius;
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!particles::isFluid(set.kind[i])) continue;
     const Vec2& r = set.position[i];
-    // The gauges with |x_g - x_i| < window: those in (x_i - window, x_i + window).
-    auto first = std::upper_bound(sorted.begin(), sorted.end(), r.x() - window);
-    for (auto it = first; it != sorted.end() && *it < r.x() + window; ++it) {
+    // The gauges with |x_g - x_i| < reach: those in (x_i - reach, x_i + reach).
+    auto first = std::upper_bound(sorted.begin(), sorted.end(), r.x() - reach);
+    for (auto it = first; it != sorted.end() && *it < r.x() + reach; ++it) {
       const std::size_t g = order[static_cast<std::size_t>(it - sorted.begin())];
-      if (!(std::abs(r.x() - xs[g]) < window)) continue;
-      (r.x() <= xs[g] ? left[g] : right[g]).push_back(i);
+      const double distance = std::abs(r.x() - xs[g]);
+      if (!(distance < reach)) continue;
+      gauges[g].nearby.push_back(i);
+      if (distance < window) (r.x() <= xs[g] ? gauges[g].left : gauges[g].right).push_back(i);
     }
   }
-  // Neighbours are looked for within 1.5 spacings (the default half-width is one spacing).
-  const double attachRadius = 1.5 * halfWidth / gaugeHalfWidthFactor;
   std::vector<double> heights(xs.size());
-  for (std::size_t g = 0; g < xs.size(); ++g)
-    heights[g] =
-        interpolated(topOf(set, left[g], attachRadius), topOf(set, right[g], attachRadius), xs[g], halfWidth);
+  for (std::size_t g = 0; g < xs.size(); ++g) {
+    GaugeParticles& p = gauges[g];
+    heights[g] = interpolated(topOf(set, p.left, p.nearby, attachRadius),
+                              topOf(set, p.right, p.nearby, attachRadius), xs[g], halfWidth);
+  }
   return heights;
 }
 
