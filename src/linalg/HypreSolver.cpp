@@ -167,7 +167,9 @@ class BoomerAmgSolver final : public LinearSolver {
   using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
  public:
-  explicit BoomerAmgSolver(const LinearSolverConfig& config) : config_(config) { ensureMpiAndHypre(); }
+  // MPI and hypre start with the first compute(): a dry run or checkCase that only builds the
+  // solver does not start them.
+  explicit BoomerAmgSolver(const LinearSolverConfig& config) : config_(config) {}
   BoomerAmgSolver(const BoomerAmgSolver&) = delete;
   BoomerAmgSolver& operator=(const BoomerAmgSolver&) = delete;
   ~BoomerAmgSolver() override {
@@ -176,6 +178,7 @@ class BoomerAmgSolver final : public LinearSolver {
   }
 
   void compute(const SparseMatrix& A) override {
+    ensureMpiAndHypre();
     matrix_ = nullptr;
     destroySolvers();
     requireSquare(A, kName);
