@@ -1,5 +1,9 @@
 // Sparse LU backends: UMFPACK (multifrontal) and KLU (circuit-style, BTF + AMD), both SuiteSparse
 // through Eigen's wrappers. The symbolic analysis is kept while the sparsity pattern is unchanged.
+// UMFPACK's iterative refinement is off: each solve's residual is computed here anyway, and a
+// backward-stable LU of the pressure matrix already gives ~1e-13 (refinement cost 2 extra solves
+// and 2 products). A numerically singular matrix is caught by the factorisation's own status, and a
+// near-singular one by the residual of the solve itself (there is no extra probe solve).
 #include <Eigen/KLUSupport>
 #include <Eigen/UmfPackSupport>
 #include <cmath>
@@ -14,16 +18,18 @@ namespace mlpgr::linalg::detail {
 
 namespace {
 
-/// A probe solve after factorising must reproduce b = 1 to this relative residual. A backward-stable
-/// LU achieves ~1e-15 on any nonsingular matrix; NaN, Inf or a residual above this means the
-/// factorisation hit zero pivots (numerically singular matrix).
-constexpr double kProbeResidualLimit = 1e-6;
+/// Every solve must reproduce its right-hand side to this relative residual. A backward-stable LU
+/// achieves ~1e-15 on any nonsingular matrix; NaN, Inf or a residual above this means the
+/// factorisation hit (near-)zero pivots: a numerically singular matrix.
+constexpr double kSingularResidualLimit = 1e-6;
 
 /// Direct sparse LU solver wrapping an Eigen SuiteSparse front end (UmfPackLU or KLU).
 template <class EigenLu>
 class DirectSolver final : public LinearSolver {
  public:
-  explicit DirectSolver(std::string solverName) : name_(std::move(solverName)) {}
+  explicit DirectSolver(std::string solverName) : name_(std::move(solverName)) {
+    if constexpr (requires { lu_.umfpackControl(); }) lu_.umfpackControl()[UMFPACK_IRSTEP] = 0;
+  }
 
   void compute(const SparseMatrix& A) override {
     matrix_ = nullptr;
@@ -34,7 +40,6 @@ class DirectSolver final : public LinearSolver {
     ++factorisationCount_;
     if (lu_.info() != Eigen::Success) throw NumericalError(singularMessage(name_, "LU factorisation failed"));
     matrix_ = &M;
-    probeFactorisation();
   }
 
   SolveStats solve(const Vector& b, Vector& x) override {
@@ -44,9 +49,10 @@ class DirectSolver final : public LinearSolver {
     SolveStats stats;
     stats.iterations = 1;
     stats.relativeResidual = relativeResidual(*matrix_, x, b);
-    if (!std::isfinite(stats.relativeResidual)) {
-      throw NumericalError(name_ + ": the solution is not finite (relative residual " +
-                           std::to_string(stats.relativeResidual) + ")");
+    if (!std::isfinite(stats.relativeResidual) || stats.relativeResidual > kSingularResidualLimit) {
+      std::ostringstream reason;
+      reason << "relative residual " << stats.relativeResidual << " after the LU solve";
+      throw NumericalError(singularMessage(name_, reason.str()));
     }
     stats.converged = true;
     return stats;
@@ -63,18 +69,6 @@ class DirectSolver final : public LinearSolver {
       throw NumericalError(singularMessage(name_, "symbolic analysis failed"));
     }
     pattern_.assign(M);
-  }
-
-  void probeFactorisation() {
-    const Vector ones = Vector::Ones(matrix_->rows());
-    const Vector probe = lu_.solve(ones);
-    const double residual = relativeResidual(*matrix_, probe, ones);
-    if (lu_.info() != Eigen::Success || !std::isfinite(residual) || residual > kProbeResidualLimit) {
-      matrix_ = nullptr;
-      std::ostringstream reason;
-      reason << "probe solve relative residual " << residual << " after LU";
-      throw NumericalError(singularMessage(name_, reason.str()));
-    }
   }
 
   std::string name_;

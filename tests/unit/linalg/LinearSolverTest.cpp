@@ -159,6 +159,36 @@ INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend,
                                                              SolverKind::BiCgStab, SolverKind::Gmres})),
                          kindName);
 
+class DirectBackend : public ::testing::TestWithParam<SolverKind> {};
+
+// Row 12 made an exact copy of row 11: structurally non-singular (the pattern has a full matching), but
+// rank-deficient. The LU either reports a zero pivot or, if round-off leaves a tiny one, the solve
+// cannot reproduce a right-hand side outside the range (its residual is O(1), far above 1e-6); either
+// way the error must say the matrix is singular, and no solution may be returned silently.
+TEST_P(DirectBackend, RankDeficientMatrixIsReportedAsSingular) {
+  SparseMatrix A = convectionDiffusion(10);
+  SparseMatrix rows = A.transpose();  // column j of the transpose is row j
+  Eigen::SparseMatrix<double> copy = rows;
+  copy.col(12) = rows.col(11);
+  A = copy.transpose();
+  A.makeCompressed();
+  Vector b = Vector::Ones(A.rows());
+  b(12) = 2.0;  // rows 11 and 12 now demand different values of the same combination
+  auto solver = makeLinearSolver(configFor(GetParam()));
+  try {
+    solver->compute(A);
+    Vector x;
+    solver->solve(b, x);
+    FAIL() << solver->name() << " returned a solution of a rank-deficient system";
+  } catch (const NumericalError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("pressure matrix is singular"), std::string::npos) << message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Direct, DirectBackend, ::testing::Values(SolverKind::UmfPack, SolverKind::Klu),
+                         kindName);
+
 class KrylovBackend : public ::testing::TestWithParam<SolverKind> {};
 
 TEST_P(KrylovBackend, NonConvergenceWithinMaxIterationsThrows) {
