@@ -1,11 +1,12 @@
 // Google Benchmark kernels of the IMLPG_R fluid step on a tank of still water with N fluid
 // particles (N = 1e3, 1e4, 1e5; tests/support/TankParticles.hpp, dx = 0.05 m, 4:1 wide): the cell
-// list and neighbour list builds, the pressure equation assembly, the factorisation and the solve
-// (UMFPACK, KLU, BiCGSTAB), and the SFDI pressure gradient. The set-up follows FluidSolver
-// (src/mlpgr/FluidSolver.cpp): the default FluidConfig (linear MLS basis), neighbours within
-// 1.05 x the largest support, wet boundary particles and the free surface marked before assembly.
-// The counter "per_particle" is the wall time per particle [s] of one kernel call; threads:
-// OMP_NUM_THREADS. Prints figures; asserts nothing.
+// list and neighbour list builds, the MLS shape functions of the inner rows (at each particle and K
+// points of its Rankine circle, candidates gathered once), the pressure equation assembly, the
+// factorisation and the solve (UMFPACK, KLU, BiCGSTAB), and the SFDI pressure gradient. The set-up follows
+// FluidSolver (src/mlpgr/FluidSolver.cpp): the default FluidConfig (linear MLS basis), neighbours within 1.05
+// x the largest support, wet boundary particles and the free surface marked before assembly. The counter
+// "per_particle" is the wall time per particle [s] of one kernel call; threads: OMP_NUM_THREADS. Prints
+// figures; asserts nothing.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 
 #include "linalg/LinearSolver.hpp"
 #include "mlpgr/FluidConfig.hpp"
+#include "mlpgr/MlsShapeFunctions.hpp"
 #include "mlpgr/PressureEquation.hpp"
 #include "mlpgr/SfdiGradient.hpp"
 #include "particles/CellList.hpp"
@@ -116,6 +118,36 @@ void BM_NeighbourListBuild(benchmark::State& state) {
       static_cast<double>(t.neighbours.totalPairs()) / static_cast<double>(t.set.size());
 }
 
+/// The MLS evaluations of the inner rows (PressureEquation::innerRow): at every active particle and
+/// at the K points x_i + R e_k of its Rankine circle, from candidates gathered once per particle.
+void BM_MlsInnerRowEvaluations(benchmark::State& state) {
+  const TankStep& t = tank(state.range(0));
+  const method::PressureEquationSettings pe = t.equationSettings();
+  const method::MlsShapeFunctions mls(pe.basis);
+  const double rw = pe.mlsSupport * spacing, radius = pe.rankineRadius * spacing;
+  std::vector<Vec2> circle;
+  for (int k = 0; k < pe.circlePoints; ++k)
+    circle.emplace_back(std::cos(2.0 * pi * k / pe.circlePoints), std::sin(2.0 * pi * k / pe.circlePoints));
+  method::MlsCandidates candidates;
+  method::MlsResult result;
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < t.set.size(); ++i) {
+      if (!t.active[i]) continue;
+      method::MlsShapeFunctions::gather(t.set.position[i], t.neighbours.begin(i), t.neighbours.end(i),
+                                        t.set.position, candidates, t.active.data());
+      mls.evaluate(candidates, Vec2::Zero(), rw, false, result);
+      sum += result.phi.empty() ? 0.0 : result.phi[0];
+      for (const Vec2& e : circle) {
+        mls.evaluate(candidates, radius * e, rw, false, result);
+        sum += result.phi.empty() ? 0.0 : result.phi[0];
+      }
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  perParticle(state, t.set.size());
+}
+
 void BM_PressureAssemble(benchmark::State& state) {
   const TankStep& t = tank(state.range(0));
   method::PressureEquation equation(t.equationSettings());
@@ -201,6 +233,7 @@ void sizesAndSolvers(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_CellListBuild)->Apply(sizes);
 BENCHMARK(BM_NeighbourListBuild)->Apply(sizes);
+BENCHMARK(BM_MlsInnerRowEvaluations)->Apply(sizes);
 BENCHMARK(BM_PressureAssemble)->Apply(sizes);
 BENCHMARK(BM_PressureFactorise)->Apply(sizesAndSolvers);
 BENCHMARK(BM_PressureSolve)->Apply(sizesAndSolvers);

@@ -1,6 +1,8 @@
 #include "mlpgr/MlsShapeFunctions.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "mlpgr/Kernels.hpp"
@@ -9,124 +11,245 @@ namespace mlpgr::method {
 
 namespace {
 
-constexpr int maxTerms = 6;
-using MomentMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, maxTerms, maxTerms>;
-using BasisVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, maxTerms, 1>;
+using Moment6 = Eigen::Matrix<double, 6, 6>;
+using Basis6 = Eigen::Matrix<double, 6, 1>;
 
-int termCount(int order) { return order == 2 ? 6 : 3; }
-
-void basisAt(double qx, double qz, int terms, BasisVector& p) {
-  p.resize(terms);
-  p(0) = 1.0;
-  p(1) = qx;
-  p(2) = qz;
-  if (terms == 6) {
-    p(3) = qx * qx;
-    p(4) = qx * qz;
-    p(5) = qz * qz;
-  }
+/// Grows `v` to at least `n` entries (never shrinks: no allocation once the largest size is seen).
+template <typename T>
+void growTo(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
 }
+
+void quadraticBasisAt(double qx, double qz, Basis6& p) { p << 1.0, qx, qz, qx * qx, qx * qz, qz * qz; }
 
 /// dw/ds of the quartic spline.
 double quarticSplineSlope(double s) { return s >= 1.0 ? 0.0 : -12.0 * s + 24.0 * s * s - 12.0 * s * s * s; }
 
-void shepard(const Vec2& x, double rw, const std::vector<Vec2>& positions, bool gradients, MlsResult& out) {
+/// LDL^T of a symmetric 3x3 matrix with diagonal pivoting: the pivot of step k is the largest
+/// remaining diagonal entry (ties: the first), as in Eigen's LDLT, so that the pivots D and hence
+/// the pivot-ratio test are the same as with Eigen::LDLT.
+class Ldlt3 {
+ public:
+  /// `a` holds the lower triangle a00, a10, a11, a20, a21, a22.
+  explicit Ldlt3(const std::array<double, 6>& a) {
+    const auto at = [&a](int r, int c) {
+      const int hi = std::max(r, c), lo = std::min(r, c);
+      return a[static_cast<std::size_t>(hi * (hi + 1) / 2 + lo)];
+    };
+    std::array<double, 3> diag{a[0], a[2], a[5]};
+    for (int k = 0; k < 2; ++k) {  // selection with swaps, as the transpositions of Eigen's LDLT
+      int best = k;
+      for (int i = k + 1; i < 3; ++i)
+        if (std::abs(diag[static_cast<std::size_t>(i)]) > std::abs(diag[static_cast<std::size_t>(best)]))
+          best = i;
+      std::swap(diag[static_cast<std::size_t>(k)], diag[static_cast<std::size_t>(best)]);
+      std::swap(order_[static_cast<std::size_t>(k)], order_[static_cast<std::size_t>(best)]);
+    }
+    const auto b = [&](int r, int c) {
+      return at(order_[static_cast<std::size_t>(r)], order_[static_cast<std::size_t>(c)]);
+    };
+    d0_ = b(0, 0);
+    l10_ = b(1, 0) / d0_;
+    l20_ = b(2, 0) / d0_;
+    const double t0 = d0_ * l10_;
+    d1_ = b(1, 1) - l10_ * t0;
+    l21_ = (b(2, 1) - l20_ * t0) / d1_;
+    const double u0 = d0_ * l20_, u1 = d1_ * l21_;
+    d2_ = b(2, 2) - (l20_ * u0 + l21_ * u1);
+  }
+
+  /// Smallest pivot above `ratio` times the largest (false on zero, negative or NaN pivots).
+  bool wellConditioned(double ratio) const {
+    const double limit = ratio * std::max({d0_, d1_, d2_});
+    return d0_ > limit && d1_ > limit && d2_ > limit;
+  }
+
+  /// Column `r` of the inverse: the solution of M c = e_r.
+  std::array<double, 3> inverseColumn(int r) const {
+    std::array<double, 3> y{};
+    for (std::size_t a = 0; a < 3; ++a) y[a] = order_[a] == r ? 1.0 : 0.0;
+    y[1] -= l10_ * y[0];
+    y[2] -= l20_ * y[0] + l21_ * y[1];
+    y[0] /= d0_;
+    y[1] /= d1_;
+    y[2] /= d2_;
+    y[1] -= l21_ * y[2];
+    y[0] -= l10_ * y[1] + l20_ * y[2];
+    std::array<double, 3> c{};
+    for (std::size_t a = 0; a < 3; ++a) c[static_cast<std::size_t>(order_[a])] = y[a];
+    return c;
+  }
+
+ private:
+  std::array<int, 3> order_{0, 1, 2};
+  double d0_ = 0.0, d1_ = 0.0, d2_ = 0.0, l10_ = 0.0, l20_ = 0.0, l21_ = 0.0;
+};
+
+void shepard(double rw, bool gradients, MlsResult& out) {
   const std::size_t n = out.nodes.size();
   double sum = 0.0, sumX = 0.0, sumZ = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    sum += out.phi[k];  // phi holds the weights on entry
-  }
+  for (std::size_t k = 0; k < n; ++k) sum += out.weight[k];
   if (gradients) {
     out.dphiX.resize(n);
     out.dphiZ.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
-      const Vec2 d = x - positions[static_cast<std::size_t>(out.nodes[k])];
-      const double dist = d.norm();
-      const double slope = dist > 0.0 ? quarticSplineSlope(dist / rw) / (rw * dist) : 0.0;
-      out.dphiX[k] = slope * d.x();
-      out.dphiZ[k] = slope * d.y();
+      // d w(|x - x_j| / rw) / dx = w'(s) (x - x_j) / (rw |x - x_j|), x - x_j = -rw q.
+      const double s = out.s[k];
+      const double slope = s > 0.0 ? -quarticSplineSlope(s) / (rw * s) : 0.0;
+      out.dphiX[k] = slope * out.qx[k];
+      out.dphiZ[k] = slope * out.qz[k];
       sumX += out.dphiX[k];
       sumZ += out.dphiZ[k];
     }
     for (std::size_t k = 0; k < n; ++k) {
-      out.dphiX[k] = (out.dphiX[k] * sum - out.phi[k] * sumX) / (sum * sum);
-      out.dphiZ[k] = (out.dphiZ[k] * sum - out.phi[k] * sumZ) / (sum * sum);
+      out.dphiX[k] = (out.dphiX[k] * sum - out.weight[k] * sumX) / (sum * sum);
+      out.dphiZ[k] = (out.dphiZ[k] * sum - out.weight[k] * sumZ) / (sum * sum);
     }
   }
-  for (std::size_t k = 0; k < n; ++k) out.phi[k] /= sum;
+  for (std::size_t k = 0; k < n; ++k) out.phi[k] = out.weight[k] / sum;
   out.order = MlsOrder::Shepard;
 }
 
 }  // namespace
 
+void MlsShapeFunctions::gather(const Vec2& centre, const std::int32_t* candidatesBegin,
+                               const std::int32_t* candidatesEnd, const std::vector<Vec2>& positions,
+                               MlsCandidates& out, const std::uint8_t* active) {
+  const auto capacity = static_cast<std::size_t>(candidatesEnd - candidatesBegin);
+  growTo(out.offsetX, capacity);
+  growTo(out.offsetZ, capacity);
+  growTo(out.nodes, capacity);
+  growTo(out.local, capacity);
+  out.centre = centre;
+  std::size_t m = 0;
+  for (const std::int32_t* c = candidatesBegin; c != candidatesEnd; ++c) {
+    if (active && !active[*c]) continue;
+    const Vec2& r = positions[static_cast<std::size_t>(*c)];
+    out.offsetX[m] = r.x() - centre.x();
+    out.offsetZ[m] = r.y() - centre.y();
+    out.nodes[m] = *c;
+    out.local[m] = static_cast<std::int32_t>(c - candidatesBegin);
+    ++m;
+  }
+  out.count = m;
+}
+
 void MlsShapeFunctions::evaluate(const Vec2& x, double rw, const std::int32_t* candidatesBegin,
                                  const std::int32_t* candidatesEnd, const std::vector<Vec2>& positions,
                                  bool gradients, MlsResult& out, const std::uint8_t* active) const {
-  out.nodes.clear();
-  out.local.clear();
-  out.phi.clear();
-  out.dphiX.clear();
-  out.dphiZ.clear();
-  out.order = MlsOrder::None;
-  const double rw2 = rw * rw;
-  for (const std::int32_t* c = candidatesBegin; c != candidatesEnd; ++c) {
-    if (active && !active[*c]) continue;
-    const Vec2 d = positions[static_cast<std::size_t>(*c)] - x;
-    const double d2 = d.squaredNorm();
-    if (d2 >= rw2) continue;
-    out.nodes.push_back(*c);
-    out.local.push_back(static_cast<std::int32_t>(c - candidatesBegin));
-    out.phi.push_back(quarticSpline(std::sqrt(d2) / rw));  // weights until the fit replaces them
-  }
-  if (out.nodes.empty()) return;
-  for (int order = static_cast<int>(basis_); order >= 1; --order)
-    if (fit(order, x, rw, positions, gradients, out)) return;
-  shepard(x, rw, positions, gradients, out);
+  gather(x, candidatesBegin, candidatesEnd, positions, out.gathered, active);
+  evaluate(out.gathered, Vec2::Zero(), rw, gradients, out);
 }
 
-bool MlsShapeFunctions::fit(int order, const Vec2& x, double rw, const std::vector<Vec2>& positions,
-                            bool gradients, MlsResult& out) const {
-  const int terms = termCount(order);
-  const std::size_t n = out.nodes.size();
-  if (n < static_cast<std::size_t>(terms)) return false;
-  MomentMatrix moment = MomentMatrix::Zero(terms, terms);
-  BasisVector p;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec2 q = (positions[static_cast<std::size_t>(out.nodes[k])] - x) / rw;
-    basisAt(q.x(), q.y(), terms, p);
-    moment.noalias() += out.phi[k] * p * p.transpose();
+void MlsShapeFunctions::evaluate(const MlsCandidates& candidates, const Vec2& offset, double rw,
+                                 bool gradients, MlsResult& out) const {
+  const std::size_t m = candidates.count;
+  growTo(out.inSupport, m);
+  growTo(out.qx, m);
+  growTo(out.qz, m);
+  growTo(out.s, m);
+  growTo(out.weight, m);
+  const double invRw = 1.0 / rw;
+  std::size_t n = 0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double qx = (candidates.offsetX[j] - offset.x()) * invRw;
+    const double qz = (candidates.offsetZ[j] - offset.y()) * invRw;
+    const double s2 = qx * qx + qz * qz;
+    if (s2 >= 1.0) continue;
+    const double s = std::sqrt(s2);
+    out.inSupport[n] = static_cast<std::int32_t>(j);
+    out.qx[n] = qx;
+    out.qz[n] = qz;
+    out.s[n] = s;
+    out.weight[n] = quarticSpline(s);
+    ++n;
   }
-  Eigen::LDLT<MomentMatrix> ldlt(moment);
-  if (ldlt.info() != Eigen::Success) return false;
+  out.nodes.resize(n);
+  out.local.resize(n);
+  out.phi.resize(n);
+  out.dphiX.clear();
+  out.dphiZ.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto j = static_cast<std::size_t>(out.inSupport[k]);
+    out.nodes[k] = candidates.nodes[j];
+    out.local[k] = candidates.local[j];
+  }
+  out.order = MlsOrder::None;
+  if (n == 0) return;
+  if (basis_ == MlsBasis::Quadratic && fitQuadratic(rw, gradients, out)) return;
+  if (fitLinear(rw, gradients, out)) return;
+  shepard(rw, gradients, out);
+}
+
+bool MlsShapeFunctions::fitLinear(double rw, bool gradients, MlsResult& out) const {
+  const std::size_t n = out.nodes.size();
+  if (n < 3) return false;
+  // Lower triangle of sum_j w_j p_j p_j^T, p = [1, qx, qz].
+  std::array<double, 6> moment{};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double w = out.weight[k], qx = out.qx[k], qz = out.qz[k];
+    const double wx = w * qx, wz = w * qz;
+    moment[0] += w;
+    moment[1] += wx;
+    moment[2] += wx * qx;
+    moment[3] += wz;
+    moment[4] += wz * qx;
+    moment[5] += wz * qz;
+  }
+  const Ldlt3 ldlt(moment);
   // Pivot ratio of the LDL^T factors: a near-singular moment matrix (too few or collinear nodes)
-  // has a vanishing pivot. (LDLT::rcond() is not reliable here: it solves with zero pivots skipped.)
+  // has a vanishing pivot.
+  if (!ldlt.wellConditioned(rcondLimit_)) return false;
+  const std::array<double, 3> c0 = ldlt.inverseColumn(0);
+  for (std::size_t k = 0; k < n; ++k)
+    out.phi[k] = out.weight[k] * (c0[0] + out.qx[k] * c0[1] + out.qz[k] * c0[2]);
+  if (gradients) {
+    const std::array<double, 3> c1 = ldlt.inverseColumn(1), c2 = ldlt.inverseColumn(2);
+    out.dphiX.resize(n);
+    out.dphiZ.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double w = out.weight[k], qx = out.qx[k], qz = out.qz[k];
+      out.dphiX[k] = w * (c1[0] + qx * c1[1] + qz * c1[2]) / rw;
+      out.dphiZ[k] = w * (c2[0] + qx * c2[1] + qz * c2[2]) / rw;
+    }
+  }
+  out.order = MlsOrder::Linear;
+  return true;
+}
+
+bool MlsShapeFunctions::fitQuadratic(double rw, bool gradients, MlsResult& out) const {
+  const std::size_t n = out.nodes.size();
+  if (n < 6) return false;
+  Moment6 moment = Moment6::Zero();
+  Basis6 p;
+  for (std::size_t k = 0; k < n; ++k) {
+    quadraticBasisAt(out.qx[k], out.qz[k], p);
+    moment.noalias() += out.weight[k] * p * p.transpose();
+  }
+  Eigen::LDLT<Moment6> ldlt(moment);
+  if (ldlt.info() != Eigen::Success) return false;
+  // Pivot ratio of the LDL^T factors (LDLT::rcond() is not reliable here: it solves with zero pivots
+  // skipped).
   const auto& pivots = ldlt.vectorD();
   if (!(pivots.minCoeff() > rcondLimit_ * pivots.maxCoeff())) return false;
-  BasisVector e = BasisVector::Zero(terms);
-  e(0) = 1.0;
-  const BasisVector c0 = ldlt.solve(e);
-  BasisVector c1, c2;
+  const Basis6 c0 = ldlt.solve(Basis6::Unit(0));
+  Basis6 c1, c2;
   if (gradients) {
-    e.setZero();
-    e(1) = 1.0;
-    c1 = ldlt.solve(e);
-    e.setZero();
-    e(2) = 1.0;
-    c2 = ldlt.solve(e);
+    c1 = ldlt.solve(Basis6::Unit(1));
+    c2 = ldlt.solve(Basis6::Unit(2));
     out.dphiX.resize(n);
     out.dphiZ.resize(n);
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec2 q = (positions[static_cast<std::size_t>(out.nodes[k])] - x) / rw;
-    basisAt(q.x(), q.y(), terms, p);
-    const double w = out.phi[k];
+    quadraticBasisAt(out.qx[k], out.qz[k], p);
+    const double w = out.weight[k];
     if (gradients) {
       out.dphiX[k] = w * p.dot(c1) / rw;
       out.dphiZ[k] = w * p.dot(c2) / rw;
     }
     out.phi[k] = w * p.dot(c0);
   }
-  out.order = static_cast<MlsOrder>(order);
+  out.order = MlsOrder::Quadratic;
   return true;
 }
 

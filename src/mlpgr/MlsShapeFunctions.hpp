@@ -5,6 +5,11 @@
 // the neighbours are too few, the order drops (quadratic -> linear -> Shepard); the order used is
 // returned so callers can count fallbacks. Gradients are the diffuse derivatives of the local fit,
 // exact for fields the basis reproduces. Positions [m]; Phi dimensionless; dPhi [1/m].
+// The moment matrix is factorised by LDL^T with diagonal pivoting (the linear basis by a fixed-size
+// 3x3 routine, the quadratic one by Eigen's 6x6 LDLT); a fit is rejected when its smallest pivot is
+// not above conditionLimit times its largest.
+// Several evaluation points near one centre (a particle and its Rankine circle) share one gathering
+// of the candidates (MlsCandidates): their offsets from the centre are computed once.
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +20,17 @@ namespace mlpgr::method {
 enum class MlsBasis { Linear = 1, Quadratic = 2 };
 enum class MlsOrder { None = -1, Shepard = 0, Linear = 1, Quadratic = 2 };
 
+/// The active candidate nodes of one stencil, gathered once for evaluations near `centre`: offsets
+/// x_j - centre [m], node indices, positions in the candidate range. Arrays are grown only; the
+/// first `count` entries are valid (no allocation after warm-up).
+struct MlsCandidates {
+  Vec2 centre = Vec2::Zero();
+  std::size_t count = 0;
+  std::vector<double> offsetX, offsetZ;  ///< x_j - centre [m]
+  std::vector<std::int32_t> nodes;       ///< node indices
+  std::vector<std::int32_t> local;       ///< position of each node in the candidate range
+};
+
 /// Reusable workspace: candidates in, shape functions out (no allocation after warm-up).
 struct MlsResult {
   std::vector<std::int32_t> nodes;   ///< node indices with non-zero weight
@@ -22,6 +38,11 @@ struct MlsResult {
   std::vector<double> phi;           ///< Phi_j(x)
   std::vector<double> dphiX, dphiZ;  ///< dPhi_j/dx, dPhi_j/dz (only when gradients are asked for)
   MlsOrder order = MlsOrder::None;
+  // Scratch of the fit (grown only): the nodes in support as positions in the gathered candidates,
+  // their scaled offsets (x_j - x) / rw, distances s = |x_j - x| / rw and weights w(s).
+  std::vector<std::int32_t> inSupport;
+  std::vector<double> qx, qz, s, weight;
+  MlsCandidates gathered;  ///< used by the single-point evaluate()
 };
 
 class MlsShapeFunctions {
@@ -36,11 +57,21 @@ class MlsShapeFunctions {
                 const std::int32_t* candidatesEnd, const std::vector<Vec2>& positions, bool gradients,
                 MlsResult& out, const std::uint8_t* active = nullptr) const;
 
+  /// Gathers the candidates (skipping nodes with active[j] == 0) with their offsets from `centre`.
+  static void gather(const Vec2& centre, const std::int32_t* candidatesBegin,
+                     const std::int32_t* candidatesEnd, const std::vector<Vec2>& positions,
+                     MlsCandidates& out, const std::uint8_t* active = nullptr);
+
+  /// Shape functions at x = candidates.centre + `offset` [m] from gathered candidates: the same as
+  /// evaluate() at x with the same candidates, up to round-off.
+  void evaluate(const MlsCandidates& candidates, const Vec2& offset, double rw, bool gradients,
+                MlsResult& out) const;
+
   MlsBasis basis() const { return basis_; }
 
  private:
-  bool fit(int order, const Vec2& x, double rw, const std::vector<Vec2>& positions, bool gradients,
-           MlsResult& out) const;
+  bool fitQuadratic(double rw, bool gradients, MlsResult& out) const;
+  bool fitLinear(double rw, bool gradients, MlsResult& out) const;
   MlsBasis basis_;
   double rcondLimit_;
 };

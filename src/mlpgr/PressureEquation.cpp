@@ -1,5 +1,6 @@
 #include "mlpgr/PressureEquation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Error.hpp"
@@ -9,6 +10,7 @@ namespace mlpgr::method {
 using particles::Kind;
 
 struct PressureEquation::RowWork {
+  MlsCandidates candidates;  ///< the row's candidates, gathered once for the K + 1 evaluations
   MlsResult mls;
   std::vector<double> coef;
   double rhs = 0.0;
@@ -26,7 +28,14 @@ struct PressureEquation::RowWork {
 };
 
 PressureEquation::PressureEquation(PressureEquationSettings settings)
-    : settings_(settings), mls_(settings.basis) {}
+    : settings_(settings), mls_(settings.basis) {
+  const int K = settings_.circlePoints;
+  circle_.reserve(static_cast<std::size_t>(std::max(K, 0)));
+  for (int k = 0; k < K; ++k) {
+    const double theta = 2.0 * pi * k / K;
+    circle_.emplace_back(std::cos(theta), std::sin(theta));
+  }
+}
 
 void PressureEquation::classifyRows(const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                                     const particles::NeighbourList& neighbours, double dx) {
@@ -69,21 +78,21 @@ void PressureEquation::innerRow(std::size_t i, const std::vector<Vec2>& position
   const double rw = settings_.mlsSupport * dx;
   const double R = settings_.rankineRadius * dx;
   const int K = settings_.circlePoints;
+  const double perPoint = 1.0 / K;
   w.coef.assign(static_cast<std::size_t>(ce - cb), 0.0);
   w.rhs = 0.0;
-  mls_.evaluate(positions[i], rw, cb, ce, positions, false, w.mls, active);
+  MlsShapeFunctions::gather(positions[i], cb, ce, positions, w.candidates, active);
+  mls_.evaluate(w.candidates, Vec2::Zero(), rw, false, w.mls);
   w.count(w.mls, settings_.basis);
   for (std::size_t k = 0; k < w.mls.nodes.size(); ++k)
     w.coef[static_cast<std::size_t>(w.mls.local[k])] -= w.mls.phi[k];
   double flux = 0.0;
-  for (int k = 0; k < K; ++k) {
-    const double theta = 2.0 * pi * k / K;
-    const Vec2 e(std::cos(theta), std::sin(theta));
-    mls_.evaluate(positions[i] + R * e, rw, cb, ce, positions, false, w.mls, active);
+  for (const Vec2& e : circle_) {
+    mls_.evaluate(w.candidates, R * e, rw, false, w.mls);
     w.count(w.mls, settings_.basis);
     Vec2 u = Vec2::Zero();
     for (std::size_t m = 0; m < w.mls.nodes.size(); ++m) {
-      w.coef[static_cast<std::size_t>(w.mls.local[m])] += w.mls.phi[m] / K;
+      w.coef[static_cast<std::size_t>(w.mls.local[m])] += w.mls.phi[m] * perPoint;
       u += w.mls.phi[m] * uStar[static_cast<std::size_t>(w.mls.nodes[m])];
     }
     flux += u.dot(e);

@@ -94,6 +94,7 @@ class PressureEquation {
 
   PressureEquationSettings settings_;
   MlsShapeFunctions mls_;
+  std::vector<Vec2> circle_;  ///< unit vectors e_k = (cos 2 pi k / K, sin 2 pi k / K) of the Rankine circle
   std::vector<RowType> rowType_;
   const std::uint8_t* active_ = nullptr;
   // Per-row entries in CSR form with capacity from the neighbour list, compacted into matrix_.

@@ -4,6 +4,9 @@
 // operation is a small dense solve on O(1)-scaled quantities.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <random>
+
 #include "CloudFixtures.hpp"
 #include "mlpgr/Kernels.hpp"
 #include "mlpgr/MlsShapeFunctions.hpp"
@@ -31,6 +34,123 @@ struct Cloud {
     neighbours.build(cells, radius);
   }
 };
+
+/// Textbook MLS (the definition, written independently of MlsShapeFunctions): dynamic-size moment
+/// matrix sum_j w_j p_j p_j^T of the nodes within rw, Eigen's LDLT, the order dropped while the
+/// smallest pivot is not above 1e-8 times the largest, Shepard weights w_j / sum w at the end.
+struct ReferenceMls {
+  MlsOrder order = MlsOrder::None;
+  std::vector<std::int32_t> nodes;
+  std::vector<double> phi, dphiX, dphiZ;
+  double pivotRatio = 1.0;     ///< smallest / largest LDL^T pivot of the accepted fit (1 for Shepard)
+  double edgeSensitivity = 0;  ///< max_j 1 / (1 - s_j): relative sensitivity of w_j to a change of s_j
+
+  /// Bound of the round-off difference of two evaluations of `value` that sum in different orders:
+  /// 1e-13 (a few hundred eps over the ~20-term sums) relative, amplified by the condition of the
+  /// fit (~1 / pivot ratio) and by the weights of nodes at the support edge, w ~ (1 - s)^3.
+  double roundOff(double value) const {
+    return 1e-13 * (1.0 + std::abs(value)) * (1.0 / pivotRatio + edgeSensitivity);
+  }
+};
+
+Eigen::VectorXd basisVector(const Vec2& q, int terms) {
+  Eigen::VectorXd p(terms);
+  p(0) = 1.0;
+  p(1) = q.x();
+  p(2) = q.y();
+  if (terms == 6) p.tail(3) << q.x() * q.x(), q.x() * q.y(), q.y() * q.y();
+  return p;
+}
+
+ReferenceMls referenceMls(MlsBasis basis, const Vec2& x, double rw, const std::vector<Vec2>& points,
+                          const std::vector<std::uint8_t>& active) {
+  ReferenceMls r;
+  std::vector<double> w;
+  std::vector<Vec2> q;
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    const Vec2 d = points[j] - x;
+    if (!active[j] || d.norm() >= rw) continue;
+    r.nodes.push_back(static_cast<std::int32_t>(j));
+    q.push_back(d / rw);
+    w.push_back(quarticSpline(d.norm() / rw));
+    r.edgeSensitivity = std::max(r.edgeSensitivity, 1.0 / (1.0 - d.norm() / rw));
+  }
+  const std::size_t n = r.nodes.size();
+  if (n == 0) return r;
+  r.phi.assign(n, 0.0);
+  r.dphiX.assign(n, 0.0);
+  r.dphiZ.assign(n, 0.0);
+  for (int order = static_cast<int>(basis); order >= 1; --order) {
+    const int terms = order == 2 ? 6 : 3;
+    if (n < static_cast<std::size_t>(terms)) continue;
+    Eigen::MatrixXd moment = Eigen::MatrixXd::Zero(terms, terms);
+    for (std::size_t k = 0; k < n; ++k)
+      moment += w[k] * basisVector(q[k], terms) * basisVector(q[k], terms).transpose();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(moment);
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-8 * ldlt.vectorD().maxCoeff()))
+      continue;
+    r.pivotRatio = ldlt.vectorD().minCoeff() / ldlt.vectorD().maxCoeff();
+    const Eigen::MatrixXd c = ldlt.solve(Eigen::MatrixXd::Identity(terms, 3));
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::VectorXd p = basisVector(q[k], terms);
+      r.phi[k] = w[k] * p.dot(c.col(0));
+      r.dphiX[k] = w[k] * p.dot(c.col(1)) / rw;
+      r.dphiZ[k] = w[k] * p.dot(c.col(2)) / rw;
+    }
+    r.order = static_cast<MlsOrder>(order);
+    return r;
+  }
+  // Shepard: d/dx of w_j / sum w, with dw_j/dx = w'(s) (x - x_j) / (rw |x - x_j|).
+  double sum = 0.0;
+  Vec2 sumGrad = Vec2::Zero();
+  std::vector<Vec2> grad(n, Vec2::Zero());
+  for (std::size_t k = 0; k < n; ++k) {
+    const double s = q[k].norm();
+    if (s > 0.0) grad[k] = (-12.0 * s + 24.0 * s * s - 12.0 * s * s * s) * (-q[k]) / (rw * s);
+    sum += w[k];
+    sumGrad += grad[k];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    r.phi[k] = w[k] / sum;
+    r.dphiX[k] = (grad[k].x() * sum - w[k] * sumGrad.x()) / (sum * sum);
+    r.dphiZ[k] = (grad[k].y() * sum - w[k] * sumGrad.y()) / (sum * sum);
+  }
+  r.order = MlsOrder::Shepard;
+  return r;
+}
+
+/// A disordered cloud of `count` points: uniform in the unit square, or (with `lineNoise` >= 0)
+/// on the line z = 0.5 + 0.3 (x - 0.5) moved by up to lineNoise across it (0: exactly collinear).
+std::vector<Vec2> randomCloud(std::mt19937& rng, int count, double lineNoise) {
+  std::uniform_real_distribution<double> u(0.0, 1.0), v(-1.0, 1.0);
+  std::vector<Vec2> points;
+  for (int k = 0; k < count; ++k) {
+    const double x = u(rng);
+    points.push_back(lineNoise < 0.0 ? Vec2(x, u(rng)) : Vec2(x, 0.5 + 0.3 * (x - 0.5) + lineNoise * v(rng)));
+  }
+  return points;
+}
+
+/// Compares MlsShapeFunctions with the reference at `x` (all nodes as candidates); returns the order.
+MlsOrder expectMatchesReference(MlsBasis basis, const Vec2& x, double rw, const std::vector<Vec2>& points,
+                                const std::vector<std::uint8_t>& active) {
+  std::vector<std::int32_t> all(points.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<std::int32_t>(j);
+  MlsShapeFunctions mls(basis);
+  MlsResult r;
+  mls.evaluate(x, rw, all.data(), all.data() + all.size(), points, true, r, active.data());
+  const ReferenceMls ref = referenceMls(basis, x, rw, points, active);
+  EXPECT_EQ(r.order, ref.order) << "at " << x.transpose();
+  EXPECT_EQ(r.nodes, ref.nodes) << "at " << x.transpose();
+  if (r.order != ref.order || r.nodes != ref.nodes) return r.order;
+  EXPECT_EQ(r.local, r.nodes);  // all nodes are the candidates, in order
+  for (std::size_t k = 0; k < r.nodes.size(); ++k) {
+    EXPECT_NEAR(r.phi[k], ref.phi[k], ref.roundOff(ref.phi[k]));
+    EXPECT_NEAR(r.dphiX[k] * rw, ref.dphiX[k] * rw, ref.roundOff(ref.dphiX[k] * rw));  // rw dPhi: O(1)
+    EXPECT_NEAR(r.dphiZ[k] * rw, ref.dphiZ[k] * rw, ref.roundOff(ref.dphiZ[k] * rw));
+  }
+  return r.order;
+}
 
 }  // namespace
 
@@ -100,6 +220,121 @@ TEST(Mls, FallsBackToShepardOnCollinearNodes) {
   double sum = 0.0;
   for (double p : r.phi) sum += p;
   EXPECT_NEAR(sum, 1.0, 1e-14);
+}
+
+TEST(Mls, MatchesTheTextbookReferenceOnRandomCloudsWithInactiveNodes) {
+  // Disordered clouds of 12-60 points, a quarter of them inactive, supports holding 0 to ~30 nodes
+  // (many truncated by the cloud's edge, some with pivot ratios near the 1e-8 limit): the order and
+  // the nodes agree exactly, shape functions and gradients to round-off (ReferenceMls::roundOff:
+  // ~1e-12 for a well-conditioned fit, more for the near-singular accepted ones).
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::bernoulli_distribution inactive(0.25);
+  int counts[4] = {0, 0, 0, 0};  // None, Shepard, Linear, Quadratic
+  for (int cloud = 0; cloud < 60; ++cloud) {
+    const std::vector<Vec2> points = randomCloud(rng, 12 + cloud % 49, -1.0);
+    std::vector<std::uint8_t> active(points.size());
+    for (auto& a : active) a = inactive(rng) ? 0 : 1;
+    for (int e = 0; e < 10; ++e) {
+      const Vec2 x(u(rng), u(rng));
+      const double rw = 0.1 + 0.3 * u(rng);
+      for (MlsBasis basis : {MlsBasis::Linear, MlsBasis::Quadratic})
+        ++counts[static_cast<int>(expectMatchesReference(basis, x, rw, points, active)) + 1];
+    }
+  }
+  for (int c : counts) EXPECT_GT(c, 0);  // every order (and the empty support) was exercised
+}
+
+TEST(Mls, NearlyCollinearNodesFallBackToShepardLikeTheReference) {
+  // Nodes on a line: exactly collinear or within 1e-9 of it, the linear moment matrix has a pivot
+  // ratio of ~(1e-9 / rw)^2 << 1e-8 and both bases drop to Shepard; within 1e-2 of it (ratio
+  // ~1e-3) the linear fit holds. The order and the values follow the reference (to round-off).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double noise : {0.0, 1e-9, 1e-2}) {
+    const std::vector<Vec2> points = randomCloud(rng, 40, noise);
+    const std::vector<std::uint8_t> active(points.size(), 1);
+    for (int e = 0; e < 20; ++e) {
+      const double t = 0.2 + 0.6 * u(rng);
+      const Vec2 x(t, 0.5 + 0.3 * (t - 0.5));
+      const MlsOrder linear = expectMatchesReference(MlsBasis::Linear, x, 0.2, points, active);
+      const MlsOrder quadratic = expectMatchesReference(MlsBasis::Quadratic, x, 0.2, points, active);
+      EXPECT_EQ(linear, noise < 1e-6 ? MlsOrder::Shepard : MlsOrder::Linear) << "noise " << noise;
+      if (noise < 1e-6) {
+        EXPECT_EQ(quadratic, MlsOrder::Shepard);
+      }
+    }
+  }
+}
+
+TEST(Mls, LinearBasisReproducesLinearFieldsAndSumsToOneOnRandomClouds) {
+  // Analytic reference: sum Phi_j = 1, sum Phi_j f_j = f(x) and sum dPhi_j f_j = grad f for linear
+  // f wherever the linear fit holds (1e-11: round-off of O(1)-scaled small solves).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::vector<Vec2> points = randomCloud(rng, 400, -1.0);
+  std::vector<std::int32_t> all(points.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<std::int32_t>(j);
+  MlsShapeFunctions mls(MlsBasis::Linear);
+  MlsResult r;
+  int fits = 0;
+  for (int e = 0; e < 200; ++e) {
+    const Vec2 x(0.1 + 0.8 * u(rng), 0.1 + 0.8 * u(rng));
+    mls.evaluate(x, 0.12, all.data(), all.data() + all.size(), points, true, r);
+    if (r.order != MlsOrder::Linear) continue;
+    ++fits;
+    double sum = 0.0, value = 0.0, gx = 0.0, gz = 0.0;
+    for (std::size_t k = 0; k < r.nodes.size(); ++k) {
+      const double f = linearField(points[static_cast<std::size_t>(r.nodes[k])]);
+      sum += r.phi[k];
+      value += r.phi[k] * f;
+      gx += r.dphiX[k] * f;
+      gz += r.dphiZ[k] * f;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-11);
+    EXPECT_NEAR(value, linearField(x), 1e-11);
+    EXPECT_NEAR(gx, -2.0, 1e-9);  // dPhi ~ 1/rw: the gradient sums carry rw^-1 round-off
+    EXPECT_NEAR(gz, 5.0, 1e-9);
+  }
+  EXPECT_GT(fits, 150);
+}
+
+TEST(Mls, GatheredCandidatesGiveTheSameShapeFunctionsAsSinglePointEvaluation) {
+  // The Rankine-circle path: candidates gathered once at a centre, evaluated at centre + offset,
+  // equal the direct evaluation at that point (offsets differ by round-off only), inactive nodes
+  // left out of both (the reference's node list has active nodes only).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::vector<Vec2> points = randomCloud(rng, 300, -1.0);
+  std::vector<std::uint8_t> active(points.size());
+  for (auto& a : active) a = u(rng) < 0.8 ? 1 : 0;
+  std::vector<std::int32_t> all(points.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<std::int32_t>(j);
+  for (MlsBasis basis : {MlsBasis::Linear, MlsBasis::Quadratic}) {
+    MlsShapeFunctions mls(basis);
+    MlsCandidates gathered;
+    MlsResult direct, shifted;
+    for (int e = 0; e < 50; ++e) {
+      const Vec2 centre(u(rng), u(rng));
+      MlsShapeFunctions::gather(centre, all.data(), all.data() + all.size(), points, gathered, active.data());
+      for (int k = 0; k < 8; ++k) {
+        const Vec2 offset = 0.03 * Vec2(std::cos(0.25 * pi * k), std::sin(0.25 * pi * k));
+        mls.evaluate(centre + offset, 0.13, all.data(), all.data() + all.size(), points, true, direct,
+                     active.data());
+        mls.evaluate(gathered, offset, 0.13, true, shifted);
+        ASSERT_EQ(shifted.order, direct.order);
+        ASSERT_EQ(shifted.nodes, direct.nodes);
+        ASSERT_EQ(shifted.local, direct.local);
+        const ReferenceMls ref = referenceMls(basis, centre + offset, 0.13, points, active);  // tolerances
+        ASSERT_EQ(direct.nodes, ref.nodes);
+        for (std::size_t m = 0; m < direct.nodes.size(); ++m) {
+          EXPECT_NEAR(shifted.phi[m], direct.phi[m], ref.roundOff(direct.phi[m]));
+          EXPECT_NEAR(0.13 * shifted.dphiX[m], 0.13 * direct.dphiX[m], ref.roundOff(0.13 * direct.dphiX[m]));
+          EXPECT_NEAR(0.13 * shifted.dphiZ[m], 0.13 * direct.dphiZ[m], ref.roundOff(0.13 * direct.dphiZ[m]));
+        }
+      }
+    }
+  }
 }
 
 TEST(Sfdi, ExactForLinearFieldsOnAJitteredCloudAndMpgZeroForConstants) {
