@@ -1,8 +1,21 @@
 // Algebraic-multigrid backend: hypre's restarted GMRES preconditioned by one BoomerAMG V-cycle per
-// iteration, on one MPI rank (MPI_COMM_SELF). compute() copies A into a hypre IJ (ParCSR) matrix and
+// iteration, on one MPI rank (MPI_COMM_SELF). compute() writes A into a hypre ParCSR matrix and
 // builds the AMG hierarchy; solve() reuses both for any number of right-hand sides, starting from
 // the x it is given (warm start). Convergence is judged on the true residual |A x - b| / |b|.
 // Built only when CMake finds hypre (MLPGR_HAVE_HYPRE); otherwise asking for it is an InputError.
+//
+// Memory (the pressure solve is the largest user per particle; bytes per particle, 19 non-zeros per
+// row): the ParCSR copy of A (12 per non-zero, ~230), the AMG hierarchy (operator complexity ~1.5),
+// and the k + 1 GMRES basis vectors (8 each, 408 at k = 50). The matrix is written straight from
+// Eigen's column-major arrays into hypre's CSR arrays (no row-major copy, no IJ interface with its
+// auxiliary copy), and the sparsity pattern is compared with the live hypre matrix while writing
+// (no copy of the pattern); the vectors are plain ParCSR vectors filled by copy.
+// Settings and why: AmgSettings below, and GMRES(50) in setUpSolvers(). Measured alternatives with
+// less memory (measured 2026-12-13, Release, 1 thread): GMRES(20), LGMRES(10-20, 3-5)
+// and FlexGMRES(15) stagnated on the damBreak template; BiCGSTAB (~7 vectors, 0.36 KB/particle less)
+// converged there but cost 6-15 % more CPU per step (two V-cycles per iteration); one level of
+// aggressive coarsening with GMRES(30) (0.33 KB/particle less) converged there too but cost 7-20 %
+// more (24 instead of 15.5 iterations on the tank). So the default stays GMRES(50), standard HMIS.
 #include <string>
 
 #include "core/Error.hpp"
@@ -12,6 +25,8 @@
 
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#include <HYPRE_parcsr_mv.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -30,7 +45,6 @@
 #include <cstdlib>
 #include <mutex>
 #include <numeric>
-#include <sstream>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -117,7 +131,7 @@ void check(HYPRE_Int code, const char* call) {
                        ": " + description + ")");
 }
 
-/// A hypre IJ vector of n entries on this rank, created once and refilled by every solve.
+/// A hypre ParCSR vector of n entries on this rank (no IJ layer), created once per pattern.
 class HypreVector {
  public:
   HypreVector() = default;
@@ -127,55 +141,135 @@ class HypreVector {
 
   void create(int n) {
     reset();
-    check(HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &vector_), "HYPRE_IJVectorCreate");
-    check(HYPRE_IJVectorSetObjectType(vector_, HYPRE_PARCSR), "HYPRE_IJVectorSetObjectType");
-    check(HYPRE_IJVectorInitialize(vector_), "HYPRE_IJVectorInitialize");
-    check(HYPRE_IJVectorAssemble(vector_), "HYPRE_IJVectorAssemble");
-    void* object = nullptr;
-    check(HYPRE_IJVectorGetObject(vector_, &object), "HYPRE_IJVectorGetObject");
-    par_ = static_cast<HYPRE_ParVector>(object);
+    HYPRE_BigInt partitioning[2] = {0, n};
+    check(HYPRE_ParVectorCreate(MPI_COMM_SELF, n, partitioning, &vector_), "HYPRE_ParVectorCreate");
+    check(HYPRE_ParVectorInitialize(vector_), "HYPRE_ParVectorInitialize");
   }
 
-  /// Copies values (n entries at rows indices) into the vector.
-  void assign(const std::vector<HYPRE_BigInt>& indices, const double* values) {
-    check(HYPRE_IJVectorInitialize(vector_), "HYPRE_IJVectorInitialize");
-    check(HYPRE_IJVectorSetValues(vector_, static_cast<HYPRE_Int>(indices.size()), indices.data(), values),
-          "HYPRE_IJVectorSetValues");
-    check(HYPRE_IJVectorAssemble(vector_), "HYPRE_IJVectorAssemble");
-  }
-
-  void copyTo(const std::vector<HYPRE_BigInt>& indices, double* values) const {
-    check(HYPRE_IJVectorGetValues(vector_, static_cast<HYPRE_Int>(indices.size()), indices.data(), values),
-          "HYPRE_IJVectorGetValues");
-  }
-
-  HYPRE_ParVector par() const { return par_; }
+  int size() const { return vector_ == nullptr ? -1 : static_cast<int>(local()->size); }
+  double* data() const { return hypre_VectorData(local()); }
+  HYPRE_ParVector par() const { return vector_; }
 
  private:
+  hypre_Vector* local() const { return hypre_ParVectorLocalVector(vector_); }
+
   void reset() {
-    if (vector_ != nullptr) HYPRE_IJVectorDestroy(vector_);
+    if (vector_ != nullptr) HYPRE_ParVectorDestroy(vector_);
     vector_ = nullptr;
-    par_ = nullptr;
   }
 
-  HYPRE_IJVector vector_ = nullptr;
-  HYPRE_ParVector par_ = nullptr;
+  HYPRE_ParVector vector_ = nullptr;
+};
+
+/// The pressure matrix as a hypre ParCSR matrix on one rank, written straight from the compressed
+/// column-major Eigen matrix (no row-major copy, no IJ interface with its auxiliary copy): rows in
+/// CSR order, the diagonal first in each row (hypre's smoothers read it there), the other entries in
+/// increasing column order. The storage is reused while the row sizes stay the same; whether the
+/// sparsity pattern changed is found by comparing with the live matrix while writing (no copy of it).
+class HypreMatrix {
+ public:
+  HypreMatrix() = default;
+  HypreMatrix(const HypreMatrix&) = delete;
+  HypreMatrix& operator=(const HypreMatrix&) = delete;
+  ~HypreMatrix() { reset(); }
+
+  /// Copies the compressed square matrix A; returns true when its sparsity pattern differs from the
+  /// previous one (or there was none).
+  bool assign(const SparseMatrix& A) {
+    const int n = static_cast<int>(A.rows());
+    std::vector<HYPRE_Int> slots = rowPointers(A);  // n + 1 entries, the only scratch array
+    const bool sameRows =
+        matrix_ != nullptr && rows() == n && std::equal(slots.begin(), slots.end(), rowStart());
+    if (!sameRows) {
+      create(n, static_cast<int>(A.nonZeros()));
+      std::copy(slots.begin(), slots.end(), rowStart());
+    }
+    firstFreeSlots(A, slots);
+    const bool sameColumns = scatter(A, slots);
+    return !(sameRows && sameColumns);
+  }
+
+  /// Row `row` of the CSR matrix: its entries are [begin, end) of columns() and values().
+  int rows() const { return static_cast<int>(hypre_CSRMatrixNumRows(diag())); }
+  const HYPRE_Int* rowStart() const { return hypre_CSRMatrixI(diag()); }
+  const HYPRE_Int* columns() const { return hypre_CSRMatrixJ(diag()); }
+  const double* values() const { return hypre_CSRMatrixData(diag()); }
+  HYPRE_ParCSRMatrix par() const { return matrix_; }
+
+  void reset() {
+    if (matrix_ != nullptr) HYPRE_ParCSRMatrixDestroy(matrix_);
+    matrix_ = nullptr;
+  }
+
+ private:
+  hypre_CSRMatrix* diag() const { return hypre_ParCSRMatrixDiag(matrix_); }
+  HYPRE_Int* rowStart() { return hypre_CSRMatrixI(diag()); }
+
+  /// CSR row pointers of A (column-major): a count of the entries in each row, then a prefix sum.
+  static std::vector<HYPRE_Int> rowPointers(const SparseMatrix& A) {
+    std::vector<HYPRE_Int> start(static_cast<std::size_t>(A.rows()) + 1, 0);
+    const int* inner = A.innerIndexPtr();
+    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) ++start[static_cast<std::size_t>(inner[k]) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    return start;
+  }
+
+  /// A new n x n matrix with nonZeros entries, all on this rank (no off-diagonal block).
+  void create(int n, int nonZeros) {
+    reset();
+    HYPRE_BigInt starts[2] = {0, n};
+    check(HYPRE_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0, nonZeros, 0, &matrix_),
+          "HYPRE_ParCSRMatrixCreate");
+    check(HYPRE_ParCSRMatrixInitialize(matrix_), "HYPRE_ParCSRMatrixInitialize");
+  }
+
+  /// slots[row] = where the first entry of the row other than the diagonal goes: after the diagonal
+  /// when the row stores one (entry (row, row) is in column row of A).
+  void firstFreeSlots(const SparseMatrix& A, std::vector<HYPRE_Int>& slots) const {
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    for (int col = 0; col < A.outerSize(); ++col) {
+      const bool hasDiagonal =
+          std::find(inner + outer[col], inner + outer[col + 1], col) != inner + outer[col + 1];
+      slots[static_cast<std::size_t>(col)] = rowStart()[col] + (hasDiagonal ? 1 : 0);
+    }
+  }
+
+  /// Writes every entry of A to its CSR position; returns true when each column index was already
+  /// there (the same pattern as the matrix held before).
+  bool scatter(const SparseMatrix& A, std::vector<HYPRE_Int>& slots) {
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const double* value = A.valuePtr();
+    HYPRE_Int* column = hypre_CSRMatrixJ(diag());
+    double* data = hypre_CSRMatrixData(diag());
+    bool same = true;
+    for (int col = 0; col < A.outerSize(); ++col) {
+      for (int k = outer[col]; k < outer[col + 1]; ++k) {
+        const int row = inner[k];
+        const HYPRE_Int position = row == col ? rowStart()[row] : slots[static_cast<std::size_t>(row)]++;
+        same = same && column[position] == col;
+        column[position] = col;
+        data[position] = value[k];
+      }
+    }
+    hypre_ParCSRMatrixSetNumNonzeros(matrix_);
+    hypre_ParCSRMatrixSetDNumNonzeros(matrix_);
+    return same;
+  }
+
+  HYPRE_ParCSRMatrix matrix_ = nullptr;
 };
 
 /// hypre GMRES(k) with a BoomerAMG preconditioner on a hypre copy of the pressure matrix.
 class BoomerAmgSolver final : public LinearSolver {
-  using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
-
  public:
   // MPI and hypre start with the first compute(): a dry run or checkCase that only builds the
   // solver does not start them.
   explicit BoomerAmgSolver(const LinearSolverConfig& config) : config_(config) {}
   BoomerAmgSolver(const BoomerAmgSolver&) = delete;
   BoomerAmgSolver& operator=(const BoomerAmgSolver&) = delete;
-  ~BoomerAmgSolver() override {
-    destroySolvers();
-    destroyMatrix();
-  }
+  ~BoomerAmgSolver() override { destroySolvers(); }
 
   void compute(const SparseMatrix& A) override {
     ensureMpiAndHypre();
@@ -183,12 +277,11 @@ class BoomerAmgSolver final : public LinearSolver {
     destroySolvers();
     requireSquare(A, kName);
     const SparseMatrix& M = compressedView(A, storage_);
-    {
-      // hypre takes rows (CSR); the row-major copy is freed before the AMG set-up, the peak of memory.
-      const RowMajorMatrix rows = M;
-      requireUsableDiagonal(rows);
-      if (!pattern_.matches(M)) createMatrix(rows, M);
-      fillMatrix(rows);
+    if (hypreMatrix_.assign(M)) ++analysisCount_;
+    requireUsableDiagonal();
+    if (rhs_.size() != M.rows()) {
+      rhs_.create(static_cast<int>(M.rows()));
+      solution_.create(static_cast<int>(M.rows()));
     }
     setUpSolvers();
     ++factorisationCount_;
@@ -199,7 +292,7 @@ class BoomerAmgSolver final : public LinearSolver {
     requireComputed(matrix_, b, kName);
     if (x.size() != b.size()) x = Vector::Zero(b.size());
     if (b.norm() == 0.0) x.setZero();  // the exact solution; hypre's relative test needs |b| > 0
-    rhs_.assign(indices_, b.data());
+    std::copy(b.data(), b.data() + b.size(), rhs_.data());
     return iterateToTolerance(*matrix_, b, x, config_, kName, [&](int remaining, double, Vector& guess) {
       return runGmres(remaining, guess);
     });
@@ -209,53 +302,21 @@ class BoomerAmgSolver final : public LinearSolver {
 
  private:
   /// The AMG smoothers divide by the diagonal: a zero row is a singular matrix, a zero diagonal in a
-  /// non-zero row is a matrix this backend cannot precondition.
-  static void requireUsableDiagonal(const RowMajorMatrix& rows) {
-    for (int row = 0; row < rows.outerSize(); ++row) {
-      double diagonal = 0.0;
-      bool empty = true;
-      for (RowMajorMatrix::InnerIterator entry(rows, row); entry; ++entry) {
-        if (entry.value() != 0.0) empty = false;
-        if (entry.col() == row) diagonal = entry.value();
-      }
+  /// non-zero row is a matrix this backend cannot precondition. Read from the hypre copy (diagonal
+  /// first in each row that stores one).
+  void requireUsableDiagonal() const {
+    const HYPRE_Int* start = hypreMatrix_.rowStart();
+    const HYPRE_Int* column = hypreMatrix_.columns();
+    const double* value = hypreMatrix_.values();
+    for (int row = 0; row < hypreMatrix_.rows(); ++row) {
+      const bool empty =
+          std::all_of(value + start[row], value + start[row + 1], [](double v) { return v == 0.0; });
       if (empty) throw NumericalError(singularMessage(kName, "row " + std::to_string(row) + " is zero"));
-      if (diagonal == 0.0) {
+      if (column[start[row]] != row || value[start[row]] == 0.0) {
         throw NumericalError(kName + ": zero diagonal in row " + std::to_string(row) +
                              " (the AMG smoothers need a non-zero diagonal; use UMFPACK or KLU)");
       }
     }
-  }
-
-  /// A new sparsity pattern: a new IJ matrix with the row sizes, and the vectors.
-  void createMatrix(const RowMajorMatrix& rows, const SparseMatrix& M) {
-    pattern_.clear();
-    destroyMatrix();
-    const int n = static_cast<int>(rows.rows());
-    indices_.resize(static_cast<std::size_t>(n));
-    std::iota(indices_.begin(), indices_.end(), 0);
-    rowSizes_.resize(static_cast<std::size_t>(n));
-    for (int row = 0; row < n; ++row) {
-      rowSizes_[static_cast<std::size_t>(row)] = rows.outerIndexPtr()[row + 1] - rows.outerIndexPtr()[row];
-    }
-    check(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ijMatrix_), "HYPRE_IJMatrixCreate");
-    check(HYPRE_IJMatrixSetObjectType(ijMatrix_, HYPRE_PARCSR), "HYPRE_IJMatrixSetObjectType");
-    check(HYPRE_IJMatrixSetRowSizes(ijMatrix_, rowSizes_.data()), "HYPRE_IJMatrixSetRowSizes");
-    rhs_.create(n);
-    solution_.create(n);
-    ++analysisCount_;
-    pattern_.assign(M);
-  }
-
-  /// (Re)sets every coefficient of the IJ matrix; with a known pattern the storage is reused.
-  void fillMatrix(const RowMajorMatrix& rows) {
-    check(HYPRE_IJMatrixInitialize(ijMatrix_), "HYPRE_IJMatrixInitialize");
-    check(HYPRE_IJMatrixSetValues(ijMatrix_, static_cast<HYPRE_Int>(indices_.size()), rowSizes_.data(),
-                                  indices_.data(), rows.innerIndexPtr(), rows.valuePtr()),
-          "HYPRE_IJMatrixSetValues");
-    check(HYPRE_IJMatrixAssemble(ijMatrix_), "HYPRE_IJMatrixAssemble");
-    void* object = nullptr;
-    check(HYPRE_IJMatrixGetObject(ijMatrix_, &object), "HYPRE_IJMatrixGetObject");
-    parMatrix_ = static_cast<HYPRE_ParCSRMatrix>(object);
   }
 
   /// BoomerAMG as a preconditioner (one V-cycle, no own tolerance) inside GMRES; the GMRES set-up
@@ -277,27 +338,30 @@ class BoomerAmgSolver final : public LinearSolver {
     HYPRE_BoomerAMGSetTol(amg_, 0.0);
     check(HYPRE_ParCSRGMRESCreate(MPI_COMM_SELF, &krylov_), "HYPRE_ParCSRGMRESCreate");
     // Restart length gmresRestart (default 50): with 20 GMRES stagnated on the damBreak template at
-    // t = 0.325 s (residual 1e-2 after 1000 iterations), with 50 every step converged (at most 75
-    // iterations). hypre allocates the k + 1 basis vectors at set-up: 8 (k + 1) bytes per particle.
+    // t = 0.3 s (residual 1e-2 after 1000 iterations), with 50 every step converged (at most 76
+    // iterations). hypre allocates and zeroes the k + 1 basis vectors at set-up: 8 (k + 1) bytes per
+    // particle (0.41 KB at k = 50), whatever the iterations.
     HYPRE_ParCSRGMRESSetKDim(krylov_, std::min(config_.gmresRestart, config_.maxIterations));
     HYPRE_ParCSRGMRESSetPrintLevel(krylov_, 0);
     HYPRE_ParCSRGMRESSetLogging(krylov_, 0);
     HYPRE_ParCSRGMRESSetAbsoluteTol(krylov_, 0.0);
     HYPRE_ParCSRGMRESSetPrecond(krylov_, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg_);
-    check(HYPRE_ParCSRGMRESSetup(krylov_, parMatrix_, rhs_.par(), solution_.par()), "BoomerAMG set-up");
+    check(HYPRE_ParCSRGMRESSetup(krylov_, hypreMatrix_.par(), rhs_.par(), solution_.par()),
+          "BoomerAMG set-up");
   }
 
   /// One GMRES run from x of at most maxIterations iterations to the configured relative residual
   /// (hypre's test is |r| <= tol |b| on the true residual of right-preconditioned GMRES). Returns the
   /// iterations done; x holds the new iterate.
   int runGmres(int maxIterations, Vector& x) {
-    solution_.assign(indices_, x.data());
+    std::copy(x.data(), x.data() + x.size(), solution_.data());
     HYPRE_ParCSRGMRESSetTol(krylov_, config_.tolerance);
     HYPRE_ParCSRGMRESSetMaxIter(krylov_, maxIterations);
-    check(HYPRE_ParCSRGMRESSolve(krylov_, parMatrix_, rhs_.par(), solution_.par()), "HYPRE_ParCSRGMRESSolve");
+    check(HYPRE_ParCSRGMRESSolve(krylov_, hypreMatrix_.par(), rhs_.par(), solution_.par()),
+          "HYPRE_ParCSRGMRESSolve");
     HYPRE_Int iterations = 0;
     HYPRE_ParCSRGMRESGetNumIterations(krylov_, &iterations);
-    solution_.copyTo(indices_, x.data());
+    std::copy(solution_.data(), solution_.data() + x.size(), x.data());
     return iterations;
   }
 
@@ -308,20 +372,10 @@ class BoomerAmgSolver final : public LinearSolver {
     amg_ = nullptr;
   }
 
-  void destroyMatrix() {
-    if (ijMatrix_ != nullptr) HYPRE_IJMatrixDestroy(ijMatrix_);
-    ijMatrix_ = nullptr;
-    parMatrix_ = nullptr;
-  }
-
   LinearSolverConfig config_;
-  SparsityPattern pattern_;
   SparseMatrix storage_;
   const SparseMatrix* matrix_ = nullptr;
-  std::vector<HYPRE_BigInt> indices_;  ///< 0, 1, ..., n - 1: the rows of this rank
-  std::vector<HYPRE_Int> rowSizes_;    ///< non-zeros per row
-  HYPRE_IJMatrix ijMatrix_ = nullptr;
-  HYPRE_ParCSRMatrix parMatrix_ = nullptr;
+  HypreMatrix hypreMatrix_;
   HypreVector rhs_;
   HypreVector solution_;
   HYPRE_Solver amg_ = nullptr;

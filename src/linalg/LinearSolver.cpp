@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <utility>
 
@@ -104,13 +105,36 @@ std::string singularMessage(const std::string& solverName, const std::string& re
   return "pressure matrix is singular (" + solverName + ": " + reason + ")";
 }
 
+namespace {
+
+/// One splitmix64 step (Steele, Lea and Flood 2014): a bijective mix of all 64 bits.
+std::uint64_t mix(std::uint64_t value) {
+  value += 0x9E3779B97F4A7C15ULL;
+  value = (value ^ (value >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  value = (value ^ (value >> 27)) * 0x94D049BB133111EBULL;
+  return value ^ (value >> 31);
+}
+
+/// Folds the n indices into the running hash, each with its position so that order matters.
+std::uint64_t hashIndices(std::uint64_t hash, const int* indices, Eigen::Index n) {
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto index = static_cast<std::uint32_t>(indices[k]);
+    hash = mix(hash ^ ((static_cast<std::uint64_t>(k) << 32) | index));
+  }
+  return hash;
+}
+
+}  // namespace
+
+std::uint64_t SparsityPattern::hash(const SparseMatrix& A) {
+  const std::uint64_t outer =
+      hashIndices(mix(static_cast<std::uint64_t>(A.rows())), A.outerIndexPtr(), A.outerSize() + 1);
+  return hashIndices(mix(outer), A.innerIndexPtr(), A.nonZeros());
+}
+
 bool SparsityPattern::matches(const SparseMatrix& A) const {
-  if (!A.isCompressed() || A.rows() != rows_) return false;
-  const auto outerSize = static_cast<std::size_t>(A.outerSize()) + 1;
-  const auto nonZeros = static_cast<std::size_t>(A.nonZeros());
-  if (outer_.size() != outerSize || inner_.size() != nonZeros) return false;
-  return std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) &&
-         std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr());
+  if (!A.isCompressed() || A.rows() != rows_ || A.cols() != cols_ || A.nonZeros() != nonZeros_) return false;
+  return hash(A) == hash_;
 }
 
 void SparsityPattern::assign(const SparseMatrix& A) {
@@ -119,14 +143,16 @@ void SparsityPattern::assign(const SparseMatrix& A) {
     return;
   }
   rows_ = A.rows();
-  outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1);
-  inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+  cols_ = A.cols();
+  nonZeros_ = A.nonZeros();
+  hash_ = hash(A);
 }
 
 void SparsityPattern::clear() {
   rows_ = -1;
-  outer_.clear();
-  inner_.clear();
+  cols_ = -1;
+  nonZeros_ = -1;
+  hash_ = 0;
 }
 
 const SparseMatrix& compressedView(const SparseMatrix& A, SparseMatrix& storage) {

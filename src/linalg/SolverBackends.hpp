@@ -1,6 +1,7 @@
 #pragma once
 // Internal to linalg: the concrete backends behind makeLinearSolver() and the helpers they share.
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,18 +58,25 @@ SolveStats iterateToTolerance(const SparseMatrix& A, const Vector& b, Vector& x,
 /// "pressure matrix is singular (<solver>: <reason>)".
 std::string singularMessage(const std::string& solverName, const std::string& reason);
 
-/// The compressed-column sparsity pattern of the last analysed matrix, to skip a repeated
-/// symbolic analysis when compute() gets a matrix with the same pattern.
+/// A fingerprint of the compressed-column sparsity pattern of the last analysed matrix, to skip a
+/// repeated symbolic analysis when compute() gets a matrix with the same pattern. It keeps the sizes
+/// and a 64-bit hash of the column pointers and row indices (32 bytes in all, instead of a copy of
+/// the 4 (n + 1 + nnz) bytes of index arrays); a different pattern of the same sizes goes unnoticed
+/// only on a hash collision (probability of the order of 2^-64 per compute()).
 class SparsityPattern {
  public:
   bool matches(const SparseMatrix& A) const;
   void assign(const SparseMatrix& A);
   void clear();
 
+  /// The hash of A's index arrays (A compressed): splitmix64 steps over each index and its position.
+  static std::uint64_t hash(const SparseMatrix& A);
+
  private:
   Eigen::Index rows_ = -1;
-  std::vector<int> outer_;
-  std::vector<int> inner_;
+  Eigen::Index cols_ = -1;
+  Eigen::Index nonZeros_ = -1;
+  std::uint64_t hash_ = 0;
 };
 
 /// A (if compressed) or a compressed copy of it kept in `storage`.

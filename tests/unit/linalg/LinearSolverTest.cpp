@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "linalg/SolverBackends.hpp"
 
 namespace mlpgr::linalg {
 namespace {
@@ -124,6 +125,44 @@ TEST_P(EveryBackend, SamePatternNewValuesSkipsTheSymbolicAnalysis) {
   solver->solve(C * xExact, x);
   EXPECT_LT(relativeError(x, xExact), errorTolerance(GetParam()));
   EXPECT_EQ(solver->analysisCount(), 2);
+}
+
+/// A with entry (row, from) moved to (row, to) (value -1, small against the diagonal 4 / h^2 ~ 1e4):
+/// the same size and number of non-zeros, a different pattern.
+SparseMatrix withEntryMoved(const SparseMatrix& A, int row, int from, int to) {
+  SparseMatrix B = A;
+  B.coeffRef(row, from) = 0.0;
+  B.prune(0.0);
+  B.coeffRef(row, to) = -1.0;
+  B.makeCompressed();
+  return B;
+}
+
+// A pattern change that keeps the size and the number of non-zeros must still be seen: first one that
+// keeps every row's length (entry moved within row 0), then one that moves an entry from row 0 to row 1
+// (column 1 loses one, column 3 gains one). Each must be analysed again and solved correctly.
+TEST_P(EveryBackend, PatternChangeWithTheSameSizesIsAnalysedAgain) {
+  const SparseMatrix A = convectionDiffusion();
+  const SparseMatrix sameRowLengths = withEntryMoved(A, 0, 1, 2);
+  SparseMatrix otherRowLengths = A;
+  otherRowLengths.coeffRef(0, 1) = 0.0;
+  otherRowLengths.prune(0.0);
+  otherRowLengths.coeffRef(1, 3) = -1.0;
+  otherRowLengths.makeCompressed();
+  ASSERT_EQ(sameRowLengths.nonZeros(), A.nonZeros());
+  ASSERT_EQ(otherRowLengths.nonZeros(), A.nonZeros());
+  auto solver = makeLinearSolver(configFor(GetParam()));
+  const Vector xExact = exactSolution(A.rows());
+  int expectedAnalyses = 0;
+  for (const SparseMatrix* M : std::vector<const SparseMatrix*>{&A, &sameRowLengths, &otherRowLengths, &A}) {
+    solver->compute(*M);
+    ++expectedAnalyses;
+    EXPECT_EQ(solver->analysisCount(), expectedAnalyses) << solver->name();
+    Vector x;
+    solver->solve(*M * xExact, x);
+    EXPECT_LT(relativeError(x, xExact), errorTolerance(GetParam()))
+        << solver->name() << " matrix " << expectedAnalyses;
+  }
 }
 
 TEST_P(EveryBackend, ZeroRowIsReportedAsSingular) {
@@ -383,6 +422,44 @@ TEST(LinearSolverConfig, InvalidSettingsAreInputErrors) {
   config.maxIterations = 10;
   config.tolerance = 0.0;
   EXPECT_THROW(makeLinearSolver(config), InputError);
+}
+
+// The fingerprint that replaced the copy of the index arrays: it must tell apart patterns of equal
+// size and non-zeros (an entry moved within a row, to another column), and must not depend
+// on the values.
+TEST(SparsityPatternFingerprint, SeesPatternChangesOfTheSameSizeButNotValueChanges) {
+  const SparseMatrix A = convectionDiffusion(20);
+  detail::SparsityPattern pattern;
+  EXPECT_FALSE(pattern.matches(A));  // nothing assigned yet
+  pattern.assign(A);
+  EXPECT_TRUE(pattern.matches(A));
+  SparseMatrix scaled = A * 3.0;
+  scaled.makeCompressed();
+  EXPECT_TRUE(pattern.matches(scaled));
+  const SparseMatrix movedInRow = withEntryMoved(A, 0, 1, 5);
+  const SparseMatrix movedLastRow = withEntryMoved(A, 399, 398, 390);
+  SparseMatrix otherColumn = A;  // (0, 1) moved to (2, 0): column 1 loses an entry, column 0 gains one
+  otherColumn.coeffRef(0, 1) = 0.0;
+  otherColumn.prune(0.0);
+  otherColumn.coeffRef(2, 0) = -1.0;
+  otherColumn.makeCompressed();
+  for (const SparseMatrix* other :
+       std::vector<const SparseMatrix*>{&movedInRow, &movedLastRow, &otherColumn}) {
+    ASSERT_EQ(other->nonZeros(), A.nonZeros());
+    EXPECT_FALSE(pattern.matches(*other));
+    EXPECT_NE(detail::SparsityPattern::hash(*other), detail::SparsityPattern::hash(A));
+  }
+  pattern.clear();
+  EXPECT_FALSE(pattern.matches(A));
+}
+
+TEST(SparsityPatternFingerprint, UncompressedMatrixNeverMatches) {
+  SparseMatrix A = convectionDiffusion(5);
+  detail::SparsityPattern pattern;
+  pattern.assign(A);
+  A.coeffRef(0, 24) = 1.0;  // inserting leaves A uncompressed
+  ASSERT_FALSE(A.isCompressed());
+  EXPECT_FALSE(pattern.matches(A));
 }
 
 }  // namespace
