@@ -14,4 +14,16 @@ int threadCount() {
 #endif
 }
 
+SingleThreadedScope::SingleThreadedScope() : previous_(threadCount()) {
+#ifdef _OPENMP
+  omp_set_num_threads(1);
+#endif
+}
+
+SingleThreadedScope::~SingleThreadedScope() {
+#ifdef _OPENMP
+  omp_set_num_threads(previous_);
+#endif
+}
+
 }  // namespace mlpgr

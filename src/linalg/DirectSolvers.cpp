@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
 #include "linalg/SolverBackends.hpp"
 
 namespace mlpgr::linalg::detail {
@@ -35,6 +36,7 @@ class DirectSolver final : public LinearSolver {
     matrix_ = nullptr;
     requireSquare(A, name_);
     const SparseMatrix& M = compressedView(A, storage_);
+    const SingleThreadedScope serialBlas;  // small fronts: a threaded BLAS only adds overhead
     if (!pattern_.matches(M)) analyse(M);
     lu_.factorize(M);
     ++factorisationCount_;
@@ -44,7 +46,10 @@ class DirectSolver final : public LinearSolver {
 
   SolveStats solve(const Vector& b, Vector& x) override {
     requireComputed(matrix_, b, name_);
-    x = lu_.solve(b);
+    {
+      const SingleThreadedScope serialBlas;
+      x = lu_.solve(b);
+    }
     if (lu_.info() != Eigen::Success) throw NumericalError(name_ + ": the triangular solves failed");
     SolveStats stats;
     stats.iterations = 1;
