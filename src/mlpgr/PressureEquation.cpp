@@ -218,7 +218,7 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
 }
 
 void PressureEquation::buildMatrix(std::size_t n) {
-  // Compact the rows in place (each row only moves towards the front), then convert to CSC.
+  // Compact the rows in place (each row only moves towards the front): CSR in outer_, cols_, vals_.
   outer_.resize(n + 1);
   std::int64_t out = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -232,10 +232,31 @@ void PressureEquation::buildMatrix(std::size_t n) {
     out += count;
   }
   outer_[n] = static_cast<int>(out);
-  const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> rows(
-      static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(out),
-      outer_.data(), cols_.data(), vals_.data());
-  matrix_ = rows;
+  transposeIntoMatrix(n, static_cast<std::size_t>(out));
+}
+
+void PressureEquation::transposeIntoMatrix(std::size_t n, std::size_t nonZeros) {
+  // CSR -> CSC by a counting sort on the column, written straight into matrix_'s arrays: their
+  // capacity is kept from step to step (resize() keeps the value storage), so there is no temporary
+  // copy of the matrix and no allocation once the largest matrix has been seen. Rows are visited in
+  // order, so the row indices ascend within each column (as UMFPACK and KLU expect).
+  const auto size = static_cast<Eigen::Index>(n);
+  matrix_.resize(size, size);  // zeroes the column pointers
+  matrix_.resizeNonZeros(static_cast<Eigen::Index>(nonZeros));
+  int* columnStart = matrix_.outerIndexPtr();
+  int* rowIndex = matrix_.innerIndexPtr();
+  double* value = matrix_.valuePtr();
+  for (std::size_t k = 0; k < nonZeros; ++k) ++columnStart[cols_[k] + 1];
+  for (std::size_t c = 0; c < n; ++c) columnStart[c + 1] += columnStart[c];
+  // columnStart[c] serves as the fill cursor of column c; afterwards it holds the start of c + 1.
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = outer_[i]; k < outer_[i + 1]; ++k) {
+      const int position = columnStart[cols_[static_cast<std::size_t>(k)]]++;
+      rowIndex[position] = static_cast<int>(i);
+      value[position] = vals_[static_cast<std::size_t>(k)];
+    }
+  for (std::size_t c = n; c > 0; --c) columnStart[c] = columnStart[c - 1];
+  columnStart[0] = 0;
 }
 
 void PressureEquation::laplacian(const particles::ParticleSet& set, const std::vector<Vec2>& positions,

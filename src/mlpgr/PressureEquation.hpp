@@ -91,6 +91,7 @@ class PressureEquation {
   double dummyRhs(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                   const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity, double dt) const;
   void buildMatrix(std::size_t n);
+  void transposeIntoMatrix(std::size_t n, std::size_t nonZeros);
 
   PressureEquationSettings settings_;
   MlsShapeFunctions mls_;
