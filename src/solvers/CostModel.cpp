@@ -7,10 +7,11 @@ namespace mlpgr::solvers {
 
 namespace {
 
-// Measured 2026-12-12 on the development machine (2 vCPU AMD EPYC, 24 GB, shared with other jobs:
-// load average 3-13), Release build, UMFPACK, linear MLS basis (the templates' settings), with
+// Measured 2026-12-13 on the development machine (2 vCPU AMD EPYC, 24 GB, shared with other jobs:
+// load average 2-5), Release build with OpenBLAS, UMFPACK, linear MLS basis (the templates'
+// settings), after the assembly speed-up, with
 //   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 1e3,3e3,1e4 5
-//   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 1e4,3e4,1e5,2.5e5 3
+//   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 3e4,1e5,2.5e5 3
 //   OMP_NUM_THREADS=1 build/bin/caseBenchmark -scaling 1e6 2
 // (the hump tank of caseBenchmark, 40 m x 1 m, dt = dx / (5 m/s), timed steps after a warm-up, no
 // output). us/particle-step is the CPU time of the 1-thread process (steadier than the wall time on
@@ -18,9 +19,9 @@ namespace {
 // the peak resident memory (ru_maxrss) of the size's own process above its start, per particle.
 const std::vector<CostSample> directSamples = {
     // particles, us/particle-step (1 thread), LU share, KB/particle
-    {1212, 7.888, 0.271, 3.726},     {3478, 8.700, 0.321, 3.244},    {10777, 14.843, 0.505, 2.823},
-    {30716, 19.188, 0.624, 3.386},   {102101, 23.155, 0.673, 3.058}, {253120, 38.065, 0.822, 3.885},
-    {1005992, 55.832, 0.873, 3.288},
+    {1212, 3.967, 0.354, 5.366},     {3478, 5.236, 0.427, 3.747},    {10777, 5.288, 0.574, 3.490},
+    {30716, 7.027, 0.641, 4.045},    {102101, 7.520, 0.604, 3.941},  {253120, 10.775, 0.729, 5.696},
+    {1005992, 16.901, 0.865, 5.033},
 };
 
 // `pressureSolver BoomerAMG` (hypre GMRES(50) + BoomerAMG), measured 2026-12-13 the same way with
@@ -29,8 +30,8 @@ const std::vector<CostSample> directSamples = {
 // (benchmarks/README.md, "Algebraic multigrid"); the share is the AMG set-up and the iterations.
 const std::vector<CostSample> multigridSamples = {
     // particles, us/particle-step (1 thread), solver share, KB/particle
-    {10777, 9.2, 0.36, 3.68},   {30716, 10.6, 0.42, 2.68},   {102101, 10.0, 0.36, 2.36},
-    {253120, 11.8, 0.44, 2.28}, {1005992, 10.7, 0.38, 2.16},
+    {10777, 5.752, 0.586, 3.606}, {30716, 6.613, 0.629, 2.552},  {102101, 6.450, 0.623, 2.005},
+    {253120, 7.948, 0.651, 1.909}, {1005992, 6.589, 0.661, 1.874},
 };
 
 const std::vector<CostSample>& samplesOf(CostTable table) {
@@ -103,7 +104,7 @@ std::string costModelSource(CostTable table) {
     return "measured 2026-12-13 with 'OMP_NUM_THREADS=1 caseBenchmark -scaling 1e4,...,1e6 3 BoomerAMG' "
            "(Release, linear basis, 40 m x 1 m tank, 2-vCPU AMD EPYC); "
            "threads > 1: Amdahl's law, the solver share serial";
-  return "measured 2026-12-12 with 'OMP_NUM_THREADS=1 caseBenchmark -scaling 1e3,...,1e6' (Release, UMFPACK, "
+  return "measured 2026-12-13 with 'OMP_NUM_THREADS=1 caseBenchmark -scaling 1e3,...,1e6' (Release, UMFPACK, "
          "linear basis, 40 m x 1 m tank, 2-vCPU AMD EPYC; used for KLU and the ILUT Krylov solvers too); "
          "threads > 1: Amdahl's law, the LU share serial";
 }
