@@ -21,11 +21,17 @@ inline double cubicSpline(double s) {
   return 4.0 / 3.0 - 4.0 * s + 4.0 * s * s - 4.0 / 3.0 * s * s * s;
 }
 
-/// Paper Eq. 21: (exp(-(alpha s)^2) - exp(-alpha^2)) / (1 - exp(-alpha^2)) for s <= 1.
-inline double truncatedGaussian(double s, double alpha) {
+/// exp(-alpha^2): the value the truncated Gaussian subtracts; callers in loops keep it.
+inline double gaussianTail(double alpha) { return std::exp(-alpha * alpha); }
+
+/// Paper Eq. 21: (exp(-(alpha s)^2) - tail) / (1 - tail) for s <= 1, tail = gaussianTail(alpha).
+inline double truncatedGaussian(double s, double alpha, double tail) {
   if (s >= 1.0) return 0.0;
-  const double tail = std::exp(-alpha * alpha);
   return (std::exp(-(alpha * s) * (alpha * s)) - tail) / (1.0 - tail);
+}
+
+inline double truncatedGaussian(double s, double alpha) {
+  return truncatedGaussian(s, alpha, gaussianTail(alpha));
 }
 
 }  // namespace mlpgr::method

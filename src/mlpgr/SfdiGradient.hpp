@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/Types.hpp"
+#include "mlpgr/Kernels.hpp"
 #include "particles/CellList.hpp"
 
 namespace mlpgr::method {
@@ -25,7 +26,10 @@ enum class SfdiWeight { CubicSpline, Gaussian };
 class SfdiGradient {
  public:
   SfdiGradient(double supportRadius, SfdiWeight weight = SfdiWeight::CubicSpline, double gaussianAlpha = 2.0)
-      : radius_(supportRadius), weight_(weight), alpha_(gaussianAlpha) {}
+      : radius_(supportRadius),
+        weight_(weight),
+        alpha_(gaussianAlpha),
+        gaussianTail_(gaussianTail(gaussianAlpha)) {}
 
   double weight(double distance) const;
 
@@ -49,6 +53,7 @@ class SfdiGradient {
   double radius_;
   SfdiWeight weight_;
   double alpha_;
+  double gaussianTail_;  ///< exp(-alpha^2) of the Gaussian weight
 };
 
 }  // namespace mlpgr::method

@@ -9,7 +9,7 @@ namespace mlpgr::method {
 
 inline double SfdiGradient::weight(double distance) const {
   const double s = distance / radius_;
-  return weight_ == SfdiWeight::CubicSpline ? cubicSpline(s) : truncatedGaussian(s, alpha_);
+  return weight_ == SfdiWeight::CubicSpline ? cubicSpline(s) : truncatedGaussian(s, alpha_, gaussianTail_);
 }
 
 namespace detail {

@@ -13,7 +13,10 @@ namespace mlpgr::method {
 class VelocityInterpolation {
  public:
   VelocityInterpolation(double supportRadius, double alpha)
-      : support_(supportRadius), alpha_(alpha), gradient_(supportRadius, SfdiWeight::Gaussian, alpha) {}
+      : support_(supportRadius),
+        alpha_(alpha),
+        tail_(gaussianTail(alpha)),
+        gradient_(supportRadius, SfdiWeight::Gaussian, alpha) {}
 
   /// Velocity at `target` from data sites [begin, end) (positions `sites`, velocities `u`), with
   /// `own` the index of the particle's own data site. `include(j)` filters data sites.
@@ -29,7 +32,7 @@ class VelocityInterpolation {
       const Vec2 d = sites[j] - target;
       const double d2 = d.squaredNorm();
       if (d2 >= r2max) continue;
-      const double w = truncatedGaussian(std::sqrt(d2) / support_, alpha_);
+      const double w = truncatedGaussian(std::sqrt(d2) / support_, alpha_, tail_);
       sumW += w;
       sumU += w * u[j];
       sumD += w * d;
@@ -44,6 +47,7 @@ class VelocityInterpolation {
  private:
   double support_;
   double alpha_;
+  double tail_;  ///< exp(-alpha^2), once per interpolation object instead of once per neighbour
   SfdiGradient gradient_;
 };
 
