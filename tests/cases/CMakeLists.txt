@@ -22,6 +22,10 @@ set_tests_properties(caseInitialElevationTests PROPERTIES ENVIRONMENT "GTEST_FIL
 add_test(NAME caseInitialElevationFineTests COMMAND caseInitialElevationTests --gtest_filter=*FineSpacing*
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 set_tests_properties(caseInitialElevationFineTests PROPERTIES LABELS validation TIMEOUT 3600)
+set_tests_properties(caseSolitaryWaveTests PROPERTIES ENVIRONMENT "GTEST_FILTER=-*FineSpacing*")
+add_test(NAME caseSolitaryWaveFineTests COMMAND caseSolitaryWaveTests --gtest_filter=*FineSpacing*
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+set_tests_properties(caseSolitaryWaveFineTests PROPERTIES LABELS validation TIMEOUT 3600)
 # waveGauges, probes and forces during a run with a restart, and mlpgrProbes afterwards.
 mlpgr_test(caseProbesTests SOURCES ProbesTest.cpp DEPENDS mlpgr::particles mlpgr::casedir LABEL verification TIMEOUT 1200)
 if(_case_programs AND TARGET mlpgrProbes)

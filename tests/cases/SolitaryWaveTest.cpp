@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "../support/CaseRunner.hpp"
 
@@ -62,4 +64,43 @@ TEST(SolitaryWave, PistonMakesAWaveOfTheGivenHeightAndCelerity) {
   EXPECT_LT(crest[1].height, crest[0].height + 0.005) << "a solitary wave on a flat bed does not grow";
   // Crest arrival times are sampled every dt = 0.02 s: 2 dt over 1.4 s is 3 % of the celerity.
   EXPECT_NEAR(celerity, exact, 0.03 * exact);
+}
+
+namespace {
+
+/// Crest height [m] at x = 10 m of the template in a 20 m tank (gauges at 5 and 10 m) with
+/// densityWeight 0 at spacing dx and dx/dt = 5 m/s, run until the crest has passed 10 m.
+double crestAtTenMetres(const std::string& runName, double dx) {
+  testsupport::CaseRunner c("solitaryWaveFlatBed", runName);
+  EXPECT_EQ(c.replace("system/seedParticlesDict", "xRange  (0 40)", "xRange  (0 20)"), 1);
+  EXPECT_EQ(c.replace("system/seedParticlesDict", "(40 0) (40 1.6)", "(20 0) (20 1.6)"), 1);
+  EXPECT_EQ(c.replace("system/controlDict", "positions   (10 20 30)", "positions   (5 10)"), 1);
+  c.set("system/mlpgrSchemes", "densityWeight", "0");
+  c.set("system/seedParticlesDict", "dx", std::to_string(dx));
+  c.set("system/controlDict", "deltaT", std::to_string(dx / 5.0));
+  c.set("system/controlDict", "endTime", "5.6");
+  c.set("system/controlDict", "writeInterval", "1");
+  EXPECT_EQ(c.seedAndRun(), 0) << "see " << (c.dir() / "log.mlpgrFsiFoam");
+  const auto crest = crests(c.dir() / "postProcessing" / "gauges" / "0" / "surfaceElevation.dat", 1.0);
+  EXPECT_EQ(crest.size(), 2u);
+  return crest.size() == 2 ? crest[1].height : -1.0;
+}
+
+}  // namespace
+
+// Spacing convergence (validation label, about 7 min): with densityWeight 0 the crest height at
+// x = 10 m converges to the paper's FNPT value 0.300 m as dx falls from 0.05 to 0.03 m (README
+// "Spacing study": 0.2846 and 0.2907 m, observed order 0.97). The finer run must be closer, and the
+// first-order Richardson extrapolation of the pair must land within 1 % of 0.300 m (measured:
+// 0.03 %; 1 % is the accuracy of the digitised FNPT crest heights and of an order assumed 1 when the
+// observed one is 0.97-1.09).
+TEST(SolitaryWaveFineSpacing, CrestHeightConvergesToFnptWithoutTheDensityTerm) {
+  const double fnpt = 0.300;
+  const double coarse = crestAtTenMetres("solitaryWaveDx005", 0.05);
+  const double fine = crestAtTenMetres("solitaryWaveDx003", 0.03);
+  const double extrapolated = fine + (fine - coarse) * 0.03 / (0.05 - 0.03);
+  std::printf("crest at 10 m, densityWeight 0: %.4f m (dx 0.05), %.4f m (dx 0.03), extrapolated %.4f m\n",
+              coarse, fine, extrapolated);
+  EXPECT_LT(std::abs(fine - fnpt), std::abs(coarse - fnpt)) << "a finer spacing must come closer to FNPT";
+  EXPECT_NEAR(extrapolated, fnpt, 0.01 * fnpt);
 }
