@@ -5,8 +5,12 @@
 // Each step also writes particles.vtp (the "output" phase). The peak resident memory of the process
 // (getrusage ru_maxrss) is printed at the end.
 // Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES|BoomerAMG] [spacing=0.05]
-//                      [basis=linear|quadratic]
-//        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis]
+//                      [basis=linear|quadratic] [reuseFactorisation=0]
+//        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0]
+// reuseFactorisation N > 0 (UMFPACK, KLU; key of system/mlpgrSolution) lets an LU serve up to N later
+// steps as the preconditioner of GMRES; the environment variable MLPGR_REUSE_ITERATIONS sets
+// reuseIterations (default 5). Both modes then print the numeric factorisations of the timed steps
+// (the breakdown mode also counts the warm-up step's).
 // The scaling mode runs the same tank at about N1, N2, ... particles (dx = sqrt(40 m^2 / N),
 // dt = dx / (5 m/s)), each
 // size in a child process of its own so that its peak memory is its own, without output, and fits
@@ -81,9 +85,15 @@ double peakMemoryMB() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
+/// reuseFactorisation of the runs (command line) and reuseIterations (MLPGR_REUSE_ITERATIONS).
+int reuseFactorisation = 0;
+
 method::FluidConfig makeConfig(const std::string& solverWord, const std::string& basis) {
   method::FluidConfig config;
   config.solution.solver.kind = linalg::solverKindFromWord(solverWord);
+  config.solution.solver.reuseFactorisation = reuseFactorisation;
+  if (const char* iterations = std::getenv("MLPGR_REUSE_ITERATIONS"))
+    config.solution.solver.reuseIterations = std::atoi(iterations);
   if (basis == "quadratic") {
     config.schemes.basis = method::MlsBasis::Quadratic;
     config.schemes.mlsSupport = 2.6;
@@ -99,6 +109,7 @@ struct RunResult {
   double stepCpuSeconds = 0.0;  ///< CPU time per step, all threads [s]
   double serialShare = 0.0;     ///< part of the step in the serial sparse LU (factorisation, solve)
   double iterations = 0.0;      ///< mean iterations of the pressure solve per step
+  int factorisations = 0;       ///< numeric LU factorisations in the timed steps (UMFPACK, KLU)
   double setupSeconds = 0.0;    ///< building the solver and the warm-up step [s]
   double baselineMB = 0.0;      ///< peak memory before the particles were made [MB]
   double peakMB = 0.0;          ///< peak memory at the end [MB]
@@ -110,6 +121,7 @@ int breakdownMode(int steps, const std::string& solverWord, double dx, const std
   method::FluidSolver solver(humpTank(tankLength, tankDepth, dx), dx, makeConfig(solverWord, basis));
   solver.solveStep(0.0, stepSize);  // warm-up: buffers reach their size
   solver.timing().reset();
+  const int warmUpFactorisations = solver.lastStep().solve.factorisations;
   // Output: every step writes particles.vtp (binary) into a scratch folder, as a run writing at
   // every step would; the figure is the upper bound of the output cost.
   const auto outputDir = std::filesystem::temp_directory_path() / "mlpgrCaseBenchmark";
@@ -137,8 +149,12 @@ int breakdownMode(int steps, const std::string& solverWord, double dx, const std
               wall / steps);
   std::printf("  %-14s %8.3f us/particle-step  (CPU time, all threads; the phases above are wall time)\n",
               "total CPU", 1e6 * cpu / particleSteps);
-  std::printf("  %-14s %8.1f per step (last relative residual %.2e)\n", "solver iters", iterations / steps,
+  std::printf("  %-14s %8.2f per step (last relative residual %.2e)\n", "solver iters", iterations / steps,
               solver.lastStep().solve.relativeResidual);
+  if (solver.lastStep().solve.factorisations > 0)
+    std::printf("  %-14s %8d in %d steps (+%d in the warm-up step), reuseFactorisation %d\n",
+                "factorisations", solver.lastStep().solve.factorisations - warmUpFactorisations, steps,
+                warmUpFactorisations, reuseFactorisation);
   const double peak = peakMemoryMB();
   std::printf("  peak memory    %8.1f MB (ru_maxrss), %.0f MB at start: %.2f KB/particle\n", peak, baseline,
               1024.0 * (peak - baseline) / n);
@@ -165,6 +181,7 @@ RunResult timedRun(double targetParticles, int steps, const std::string& solverW
   method::FluidSolver solver(humpTank(tankLength, tankDepth, dx), dx, makeConfig(solverWord, basis));
   solver.solveStep(0.0, dt);  // warm-up: symbolic analysis, buffers reach their size
   solver.timing().reset();
+  const int warmUpFactorisations = solver.lastStep().solve.factorisations;
   r.setupSeconds = wallClockSeconds() - setupStart;
   const double start = wallClockSeconds(), cpuStart = cpuSeconds();
   for (int s = 1; s <= steps; ++s) {
@@ -172,6 +189,7 @@ RunResult timedRun(double targetParticles, int steps, const std::string& solverW
     r.iterations += solver.lastStep().solve.iterations;
   }
   r.iterations /= steps;
+  r.factorisations = solver.lastStep().solve.factorisations - warmUpFactorisations;
   r.stepSeconds = (wallClockSeconds() - start) / steps;
   r.stepCpuSeconds = (cpuSeconds() - cpuStart) / steps;
   r.serialShare = luShare(solver.timing());
@@ -247,8 +265,8 @@ int scalingMode(const std::vector<double>& sizes, int steps, const std::string& 
       "%s, %s basis, "
       "%d thread(s), no output\n",
       tankLength, tankDepth, scalingSpeed, steps, solverWord.c_str(), basis.c_str(), threadCount());
-  std::printf("%10s %9s %10s %12s %12s %12s %9s %7s %10s %12s\n", "particles", "dx [m]", "setup [s]",
-              "step [s]", "us/p-step", "cpu us/p-s", "LU share", "iters", "peak [MB]", "KB/particle");
+  std::printf("%10s %9s %10s %12s %12s %12s %9s %7s %7s %10s %12s\n", "particles", "dx [m]", "setup [s]",
+              "step [s]", "us/p-step", "cpu us/p-s", "LU share", "iters", "LUs", "peak [MB]", "KB/particle");
   std::vector<double> counts, stepTimes;
   for (double target : sizes) {
     RunResult r;
@@ -257,10 +275,10 @@ int scalingMode(const std::vector<double>& sizes, int steps, const std::string& 
       break;
     }
     const double n = static_cast<double>(r.particles);
-    std::printf("%10zu %9.5f %10.2f %12.4f %12.3f %12.3f %9.3f %7.1f %10.1f %12.3f\n", r.particles,
+    std::printf("%10zu %9.5f %10.2f %12.4f %12.3f %12.3f %9.3f %7.1f %7d %10.1f %12.3f\n", r.particles,
                 std::sqrt(tankLength * tankDepth / target), r.setupSeconds, r.stepSeconds,
-                1e6 * r.stepSeconds / n, 1e6 * r.stepCpuSeconds / n, r.serialShare, r.iterations, r.peakMB,
-                1024.0 * (r.peakMB - r.baselineMB) / n);
+                1e6 * r.stepSeconds / n, 1e6 * r.stepCpuSeconds / n, r.serialShare, r.iterations,
+                r.factorisations, r.peakMB, 1024.0 * (r.peakMB - r.baselineMB) / n);
     std::fflush(stdout);
     counts.push_back(n);
     stepTimes.push_back(r.stepSeconds);
@@ -279,8 +297,10 @@ int scalingMode(const std::vector<double>& sizes, int steps, const std::string& 
 void printUsage() {
   std::printf(
       "Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES|BoomerAMG] [spacing=0.05] "
-      "[basis=linear|quadratic]\n"
-      "       caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis]\n"
+      "[basis=linear|quadratic] [reuseFactorisation=0]\n"
+      "       caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0]\n"
+      "reuseFactorisation N > 0 (UMFPACK, KLU): an LU preconditions GMRES for up to N later steps\n"
+      "(MLPGR_REUSE_ITERATIONS sets reuseIterations, default 5).\n"
       "Prints microseconds per particle-step with the breakdown and the peak memory; -scaling runs the\n"
       "tank at about N1, N2, ... particles (each in a child process, no output) and fits the growth\n"
       "exponent of the step time. Threads: OMP_NUM_THREADS.\n");
@@ -301,6 +321,7 @@ int main(int argc, char** argv) {
     }
     const std::vector<double> sizes = parseSizes(argv[2]);
     const int steps = argc > 3 ? std::atoi(argv[3]) : 3;
+    reuseFactorisation = argc > 6 ? std::atoi(argv[6]) : 0;
     return scalingMode(sizes, steps > 0 ? steps : 3, argc > 4 ? argv[4] : "UMFPACK",
                        argc > 5 ? argv[5] : "linear");
   }
@@ -308,5 +329,6 @@ int main(int argc, char** argv) {
   const std::string solverWord = argc > 2 ? argv[2] : "UMFPACK";
   const double dx = argc > 3 ? std::atof(argv[3]) : 0.05;
   const std::string basis = argc > 4 ? argv[4] : "linear";
+  reuseFactorisation = argc > 5 ? std::atoi(argv[5]) : 0;
   return breakdownMode(steps, solverWord, dx, basis);
 }

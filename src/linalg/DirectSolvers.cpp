@@ -4,8 +4,32 @@
 // backward-stable LU of the pressure matrix already gives ~1e-13 (refinement cost 2 extra solves
 // and 2 products). A numerically singular matrix is caught by the factorisation's own status, and a
 // near-singular one by the residual of the solve itself (there is no extra probe solve).
+//
+// Reused factorisations (reuseFactorisation N > 0). The numeric LU is most of the cost of a direct
+// solve (16,841-particle benchmark: ~2.7 us/particle-step of a ~5 us step, one LU solve ~0.3 us),
+// while the pressure matrix of a moving particle cloud changes only a little from one step to the
+// next. So compute() may keep the LU of an earlier matrix A_old and only remember the new A; solve()
+// then runs restarted GMRES on A x = b, right-preconditioned with the kept LU (M^-1 = A_old^-1),
+// warm-started from x (the caller's last pressure), until the TRUE relative residual |A x - b| / |b|
+// is at most `tolerance`. Since A_old^-1 A is close to the identity, it needs a few iterations
+// (3-5 per step on the benchmark's moving hump, about 1e-3 per iteration; each one LU solve and one
+// product with A). Any nonsingular old LU is a valid preconditioner, whatever
+// the new matrix's values or sparsity pattern (neighbours that come and go); only the size must be
+// the same. compute() factorises afresh (analysing first if the pattern changed) when
+//  - there is no factorisation yet, the size changed or the last factorisation failed;
+//  - the LU has already served reuseFactorisation compute() calls since it was computed;
+//  - a GMRES solve with it since the last compute() needed more than reuseIterations iterations
+//    (the matrix has drifted: a fresh LU is cheaper than growing iteration counts).
+// A GMRES solve that does not converge within max(2 reuseIterations, 10) iterations (an abrupt
+// change of the matrix, or a singular new matrix) factorises the current matrix in solve() and
+// solves directly, so the result is never worse than the direct solver's, and a singular matrix is
+// reported exactly as without reuse. factorisationCount() counts every numeric factorisation. With
+// a fresh LU, solve() is the plain direct solve. The result of a GMRES solve differs from the direct
+// one by about cond(A) * tolerance (relative). Note: UMFPACK's solve with refinement off, and KLU's,
+// use only their own factors, not the arrays of the matrix they factorised, which may be gone.
 #include <Eigen/KLUSupport>
 #include <Eigen/UmfPackSupport>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -24,11 +48,109 @@ namespace {
 /// factorisation hit (near-)zero pivots: a numerically singular matrix.
 constexpr double kSingularResidualLimit = 1e-6;
 
-/// Direct sparse LU solver wrapping an Eigen SuiteSparse front end (UmfPackLU or KLU).
+/// Restarted GMRES (Saad and Schultz 1986) with a fixed right preconditioner, on work arrays kept
+/// between solves (no allocation per iteration once sized). The preconditioned directions
+/// z_j = M^-1 v_j are stored as well, so that the update x += Z y needs no extra preconditioner
+/// application. Units: those of x and b.
+class RightPreconditionedGmres {
+ public:
+  /// Sizes the work arrays for n unknowns and cycles of at most `restart` iterations.
+  void resize(Eigen::Index n, int restart) {
+    if (basis_.rows() == n && restart_ == restart) return;
+    restart_ = restart;
+    basis_.resize(n, restart + 1);
+    directions_.resize(n, restart);
+    hessenberg_.resize(restart + 1, restart);
+    rotationCos_.resize(restart);
+    rotationSin_.resize(restart);
+    projected_.resize(restart + 1);
+    coefficients_.resize(restart);
+    residual_.resize(n);
+  }
+
+  /// |A x - b| (absolute), into the kept residual vector.
+  double residualNorm(const SparseMatrix& A, const Vector& b, const Vector& x) {
+    residual_.noalias() = A * x;
+    residual_ -= b;
+    return residual_.norm();
+  }
+
+  /// One GMRES cycle from the guess x with at most `maxIterations` (<= restart) iterations, stopping
+  /// when GMRES's residual estimate (with a right preconditioner: the true residual |b - A x| in
+  /// exact arithmetic) is <= `target` (absolute). `precondition(v, z)` sets z = M^-1 v. Returns the
+  /// iterations done (0: none needed).
+  template <class Precondition>
+  int cycle(const SparseMatrix& A, const Vector& b, Vector& x, double target, int maxIterations,
+            Precondition&& precondition) {
+    residual_.noalias() = A * x;
+    residual_ = b - residual_;
+    const double beta = residual_.norm();
+    if (!(beta > target) || !std::isfinite(beta)) return 0;
+    basis_.col(0) = residual_ / beta;
+    projected_.setZero();
+    projected_(0) = beta;
+    const int limit = std::min(maxIterations, restart_);
+    int j = 0;
+    while (j < limit) {
+      precondition(basis_.col(j), directions_.col(j));
+      auto w = basis_.col(j + 1);
+      w.noalias() = A * directions_.col(j);
+      for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
+        hessenberg_(i, j) = basis_.col(i).dot(w);
+        w -= hessenberg_(i, j) * basis_.col(i);
+      }
+      const double subdiagonal = w.norm();
+      hessenberg_(j + 1, j) = subdiagonal;
+      if (subdiagonal > 0.0) w /= subdiagonal;
+      rotate(j);
+      ++j;
+      if (std::abs(projected_(j)) <= target || !(subdiagonal > 0.0)) break;  // converged or breakdown
+    }
+    auto y = coefficients_.head(j);
+    y = projected_.head(j);
+    hessenberg_.topLeftCorner(j, j).triangularView<Eigen::Upper>().solveInPlace(y);
+    x.noalias() += directions_.leftCols(j) * y;
+    return j;
+  }
+
+ private:
+  /// Applies the previous Givens rotations to column j of the Hessenberg matrix, then the new one
+  /// that zeroes its subdiagonal entry, to the projected right-hand side as well.
+  void rotate(int j) {
+    for (int i = 0; i < j; ++i) {
+      const double upper = hessenberg_(i, j), lower = hessenberg_(i + 1, j);
+      hessenberg_(i, j) = rotationCos_(i) * upper + rotationSin_(i) * lower;
+      hessenberg_(i + 1, j) = -rotationSin_(i) * upper + rotationCos_(i) * lower;
+    }
+    const double diagonal = hessenberg_(j, j), subdiagonal = hessenberg_(j + 1, j);
+    const double radius = std::hypot(diagonal, subdiagonal);
+    rotationCos_(j) = radius > 0.0 ? diagonal / radius : 1.0;
+    rotationSin_(j) = radius > 0.0 ? subdiagonal / radius : 0.0;
+    hessenberg_(j, j) = radius;
+    hessenberg_(j + 1, j) = 0.0;
+    projected_(j + 1) = -rotationSin_(j) * projected_(j);
+    projected_(j) = rotationCos_(j) * projected_(j);
+  }
+
+  int restart_ = 0;
+  Eigen::MatrixXd basis_;       ///< orthonormal Krylov basis v_0 .. v_m
+  Eigen::MatrixXd directions_;  ///< z_j = M^-1 v_j
+  Eigen::MatrixXd hessenberg_;  ///< (m + 1) x m, upper triangular after the rotations
+  Vector rotationCos_, rotationSin_, projected_, coefficients_;
+  Vector residual_;
+};
+
+/// Direct sparse LU solver wrapping an Eigen SuiteSparse front end (UmfPackLU or KLU), optionally
+/// keeping its LU for later matrices as a GMRES preconditioner (file comment).
 template <class EigenLu>
 class DirectSolver final : public LinearSolver {
  public:
-  explicit DirectSolver(std::string solverName) : name_(std::move(solverName)) {
+  DirectSolver(const LinearSolverConfig& config, std::string solverName)
+      : name_(std::move(solverName)),
+        reuseFactorisation_(config.reuseFactorisation),
+        reuseIterations_(config.reuseIterations),
+        laggedIterationLimit_(std::max(2 * config.reuseIterations, 10)),
+        tolerance_(config.tolerance) {
     if constexpr (requires { lu_.umfpackControl(); }) lu_.umfpackControl()[UMFPACK_IRSTEP] = 0;
   }
 
@@ -36,16 +158,49 @@ class DirectSolver final : public LinearSolver {
     matrix_ = nullptr;
     requireSquare(A, name_);
     const SparseMatrix& M = compressedView(A, storage_);
+    if (mayKeepFactorisation(M)) {
+      ++age_;
+      luIsCurrent_ = false;
+      matrix_ = &M;
+      return;
+    }
+    factorise(M);
+  }
+
+  SolveStats solve(const Vector& b, Vector& x) override {
+    requireComputed(matrix_, b, name_);
+    SolveStats stats = luIsCurrent_ ? directSolve(b, x) : laggedSolve(b, x);
+    stats.factorisations = factorisationCount_;
+    return stats;
+  }
+
+  std::string name() const override { return name_; }
+
+ private:
+  bool mayKeepFactorisation(const SparseMatrix& M) const {
+    return reuseFactorisation_ > 0 && haveFactorisation_ && M.rows() == factorisedRows_ &&
+           age_ < reuseFactorisation_ && !refactoriseNext_;
+  }
+
+  /// Analyses M if its pattern is new, factorises it, and makes it the current matrix.
+  void factorise(const SparseMatrix& M) {
+    matrix_ = nullptr;
+    haveFactorisation_ = false;
     const SingleThreadedScope serialBlas;  // small fronts: a threaded BLAS only adds overhead
     if (!pattern_.matches(M)) analyse(M);
     lu_.factorize(M);
     ++factorisationCount_;
     if (lu_.info() != Eigen::Success) throw NumericalError(singularMessage(name_, "LU factorisation failed"));
+    haveFactorisation_ = true;
+    luIsCurrent_ = true;
+    refactoriseNext_ = false;
+    age_ = 0;
+    factorisedRows_ = M.rows();
     matrix_ = &M;
   }
 
-  SolveStats solve(const Vector& b, Vector& x) override {
-    requireComputed(matrix_, b, name_);
+  /// One LU solve of the current matrix, checked by its residual.
+  SolveStats directSolve(const Vector& b, Vector& x) {
     {
       const SingleThreadedScope serialBlas;
       x = lu_.solve(b);
@@ -63,9 +218,44 @@ class DirectSolver final : public LinearSolver {
     return stats;
   }
 
-  std::string name() const override { return name_; }
+  /// GMRES on the current matrix preconditioned with the kept LU, warm-started from x; on failure
+  /// the current matrix is factorised and solved directly.
+  SolveStats laggedSolve(const Vector& b, Vector& x) {
+    const SparseMatrix& A = *matrix_;
+    if (x.size() != b.size() || !x.allFinite()) x = Vector::Zero(b.size());
+    gmres_.resize(A.rows(), laggedIterationLimit_);
+    const double bNorm = b.norm();
+    const double scale = bNorm > 0.0 ? bNorm : 1.0;  // relativeResidual(): absolute when b = 0
+    SolveStats stats;
+    {
+      const SingleThreadedScope serialBlas;
+      stats.relativeResidual = gmres_.residualNorm(A, b, x) / scale;
+      bool luFailed = false;
+      auto precondition = [&](const auto& v, auto z) {
+        z = lu_.solve(v);
+        if (lu_.info() != Eigen::Success) luFailed = true;
+      };
+      while (stats.relativeResidual > tolerance_ && stats.iterations < laggedIterationLimit_ && !luFailed) {
+        const int cycleIterations =
+            gmres_.cycle(A, b, x, tolerance_ * scale, laggedIterationLimit_ - stats.iterations, precondition);
+        stats.iterations += cycleIterations;
+        stats.relativeResidual = gmres_.residualNorm(A, b, x) / scale;
+        if (cycleIterations == 0 || !std::isfinite(stats.relativeResidual)) break;  // stagnation or NaN
+      }
+      stats.converged = !luFailed && stats.relativeResidual <= tolerance_;  // false for NaN
+    }
+    if (stats.converged) {
+      if (stats.iterations > reuseIterations_) refactoriseNext_ = true;
+      return stats;
+    }
+    // Not converged: the kept LU no longer fits this matrix (or the matrix is singular).
+    const int gmresIterations = stats.iterations;
+    factorise(A);
+    stats = directSolve(b, x);
+    stats.iterations += gmresIterations;
+    return stats;
+  }
 
- private:
   void analyse(const SparseMatrix& M) {
     pattern_.clear();
     lu_.analyzePattern(M);
@@ -78,19 +268,30 @@ class DirectSolver final : public LinearSolver {
 
   std::string name_;
   EigenLu lu_;
-  SparsityPattern pattern_;
+  SparsityPattern pattern_;  ///< of the last analysed matrix (that of the LU, not of matrix_)
   SparseMatrix storage_;
-  const SparseMatrix* matrix_ = nullptr;
+  const SparseMatrix* matrix_ = nullptr;  ///< the matrix of the last compute()
+
+  const int reuseFactorisation_;    ///< compute() calls an LU may serve after its own (0: none)
+  const int reuseIterations_;       ///< more GMRES iterations than this: refactorise next compute()
+  const int laggedIterationLimit_;  ///< GMRES iterations before falling back to a fresh LU
+  const double tolerance_;          ///< relative residual of the GMRES solves
+  bool haveFactorisation_ = false;  ///< lu_ holds a valid numeric factorisation
+  bool luIsCurrent_ = false;        ///< lu_ is the factorisation of *matrix_
+  bool refactoriseNext_ = false;    ///< a GMRES solve needed more than reuseIterations
+  int age_ = 0;                     ///< compute() calls served by lu_ since it was computed
+  Eigen::Index factorisedRows_ = 0;
+  RightPreconditionedGmres gmres_;
 };
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> makeUmfPackSolver() {
-  return std::make_unique<DirectSolver<Eigen::UmfPackLU<SparseMatrix>>>("UMFPACK");
+std::unique_ptr<LinearSolver> makeUmfPackSolver(const LinearSolverConfig& config) {
+  return std::make_unique<DirectSolver<Eigen::UmfPackLU<SparseMatrix>>>(config, "UMFPACK");
 }
 
-std::unique_ptr<LinearSolver> makeKluSolver() {
-  return std::make_unique<DirectSolver<Eigen::KLU<SparseMatrix>>>("KLU");
+std::unique_ptr<LinearSolver> makeKluSolver(const LinearSolverConfig& config) {
+  return std::make_unique<DirectSolver<Eigen::KLU<SparseMatrix>>>(config, "KLU");
 }
 
 }  // namespace mlpgr::linalg::detail

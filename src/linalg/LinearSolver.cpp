@@ -38,15 +38,30 @@ void validate(const LinearSolverConfig& config) {
   if (config.gmresRestart < 1) {
     throw InputError("GMRES restart must be >= 1, got " + std::to_string(config.gmresRestart));
   }
+  if (config.reuseFactorisation < 0) {
+    throw InputError("reuseFactorisation must be >= 0, got " + std::to_string(config.reuseFactorisation));
+  }
+  if (config.reuseIterations < 1) {
+    throw InputError("reuseIterations must be >= 1, got " + std::to_string(config.reuseIterations));
+  }
+  const bool direct = config.kind == SolverKind::UmfPack || config.kind == SolverKind::Klu;
+  if (config.reuseFactorisation > 0 && !direct) {
+    throw InputError(reuseNeedsDirectSolverMessage(config.kind));
+  }
 }
 
 }  // namespace
 
+std::string reuseNeedsDirectSolverMessage(SolverKind kind) {
+  return "reuseFactorisation " + std::string("applies to the direct solvers UMFPACK and KLU only, not to ") +
+         solverKindWords().at(static_cast<std::size_t>(kind)) + " (set reuseFactorisation 0)";
+}
+
 std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverConfig& config) {
   validate(config);
   switch (config.kind) {
-    case SolverKind::UmfPack: return detail::makeUmfPackSolver();
-    case SolverKind::Klu: return detail::makeKluSolver();
+    case SolverKind::UmfPack: return detail::makeUmfPackSolver(config);
+    case SolverKind::Klu: return detail::makeKluSolver(config);
     case SolverKind::BiCgStab: return detail::makeBiCgStabSolver(config);
     case SolverKind::Gmres: return detail::makeGmresSolver(config);
     case SolverKind::BoomerAmg: return detail::makeBoomerAmgSolver(config);

@@ -16,11 +16,19 @@ enum class SolverKind { UmfPack, Klu, BiCgStab, Gmres, BoomerAmg };
 
 struct LinearSolverConfig {
   SolverKind kind = SolverKind::UmfPack;
-  double tolerance = 1e-10;  ///< relative residual for Krylov solvers (BiCGSTAB, GMRES, BoomerAMG)
+  /// relative residual for Krylov solvers (BiCGSTAB, GMRES, BoomerAMG) and for the GMRES solves of
+  /// UMFPACK and KLU preconditioned with a kept LU (reuseFactorisation > 0)
+  double tolerance = 1e-10;
   int maxIterations = 1000;  ///< Krylov iterations (BoomerAMG: preconditioned GMRES iterations)
   double ilutDropTolerance = 1e-4;
   int ilutFillFactor = 10;
   int gmresRestart = 50;  ///< restart length of GMRES (ILUT) and of BoomerAMG's GMRES
+  /// UMFPACK and KLU only: a numeric LU may serve up to this many later compute() calls as the
+  /// preconditioner of GMRES on their matrices (0: factorise in every compute())
+  int reuseFactorisation = 0;
+  /// a GMRES solve with a kept LU that needs more iterations than this makes the next compute()
+  /// factorise afresh; such a solve may take at most max(2 reuseIterations, 10) iterations
+  int reuseIterations = 5;
 };
 
 /// Statistics of the last solve, logged every step.
@@ -28,6 +36,9 @@ struct SolveStats {
   int iterations = 0;             ///< 1 for direct solvers
   double relativeResidual = 0.0;  ///< |A x - b| / |b| (|b| = 0: absolute)
   bool converged = false;
+  /// UMFPACK and KLU: numeric factorisations done by the solver so far, this solve included
+  /// (factorisationCount(); with reuseFactorisation it shows which steps refactorised); others: 0
+  int factorisations = 0;
 };
 
 /// Interface of every backend. Throws NumericalError when A is singular or a solve fails.
@@ -35,14 +46,17 @@ class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   /// Factorises or preconditions A; A must stay alive and unchanged until the next compute().
+  /// UMFPACK and KLU with reuseFactorisation > 0 may instead keep the previous LU (DirectSolvers.cpp).
   virtual void compute(const SparseMatrix& A) = 0;
   /// Solves A x = b with the factorisation of the last compute(); x is the initial guess for
-  /// Krylov solvers. Returns the statistics (residual measured explicitly).
+  /// Krylov solvers (and for a direct solver's GMRES with a kept LU). Returns the statistics
+  /// (residual measured explicitly).
   virtual SolveStats solve(const Vector& b, Vector& x) = 0;
   virtual std::string name() const = 0;
 
   /// Symbolic analyses and numeric factorisations (preconditioner builds for Krylov solvers) done
-  /// by compute() so far: an unchanged sparsity pattern skips the analysis, solve() does neither.
+  /// by compute() so far: an unchanged sparsity pattern skips the analysis, solve() does neither
+  /// (except a direct solver whose GMRES with a kept LU failed: it factorises the current matrix).
   int analysisCount() const { return analysisCount_; }
   int factorisationCount() const { return factorisationCount_; }
 
@@ -57,6 +71,8 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverConfig& config)
 /// (listed even when the build has no hypre, so that a case asking for it gets a clear error).
 SolverKind solverKindFromWord(const std::string& word);
 std::vector<std::string> solverKindWords();
+/// The InputError text for reuseFactorisation > 0 with a solver that is not UMFPACK or KLU.
+std::string reuseNeedsDirectSolverMessage(SolverKind kind);
 /// True when the build has the hypre BoomerAMG backend (CMake found libhypre-dev).
 bool boomerAmgAvailable();
 

@@ -11,8 +11,9 @@
 
 namespace mlpgr::linalg::detail {
 
-std::unique_ptr<LinearSolver> makeUmfPackSolver();
-std::unique_ptr<LinearSolver> makeKluSolver();
+/// Direct LU solvers; they use config.reuseFactorisation, reuseIterations and tolerance only.
+std::unique_ptr<LinearSolver> makeUmfPackSolver(const LinearSolverConfig& config);
+std::unique_ptr<LinearSolver> makeKluSolver(const LinearSolverConfig& config);
 std::unique_ptr<LinearSolver> makeBiCgStabSolver(const LinearSolverConfig& config);
 std::unique_ptr<LinearSolver> makeGmresSolver(const LinearSolverConfig& config);
 /// hypre GMRES preconditioned by BoomerAMG (HypreSolver.cpp); InputError when built without hypre.

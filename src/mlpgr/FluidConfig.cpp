@@ -111,12 +111,24 @@ const io::DictSchema& mlpgrSolutionSchema() {
       "system/mlpgrSolution",
       "Linear solver of the pressure equation (paper Eq. 14).",
       {io::wordKey("pressureSolver", "UMFPACK", linalg::solverKindWords(), "Sparse solver of A P = B"),
-       io::scalarKey("tolerance", "1e-10", "-", "Relative residual of the Krylov solvers", 0.0, 1.0, true),
+       io::scalarKey("tolerance", "1e-10", "-",
+                     "Relative residual of the Krylov solvers (and of GMRES with a reused LU)", 0.0, 1.0,
+                     true),
        io::integerKey("maxIterations", "1000", "Krylov iteration limit", 1, 1000000),
        io::scalarKey("ilutDropTolerance", "1e-4", "-", "ILUT drop tolerance (Krylov preconditioner)", 0.0,
                      1.0),
        io::integerKey("ilutFillFactor", "10", "ILUT fill factor", 1, 1000),
        io::integerKey("gmresRestart", "50", "GMRES restart length", 1, 10000),
+       io::integerKey("reuseFactorisation", "0",
+                      "UMFPACK and KLU: a numeric LU may serve up to this many later steps as the "
+                      "preconditioner of GMRES (to tolerance) on their pressure matrices (0: factorise "
+                      "every step; with reuse a restart continues the run to the tolerance, not bitwise)",
+                      0, 1000000),
+       io::integerKey("reuseIterations", "5",
+                      "With reuseFactorisation: a GMRES solve needing more iterations than this makes the "
+                      "next step factorise afresh (at most max(2 reuseIterations, 10) iterations, then a "
+                      "direct solve)",
+                      1, 1000),
        io::scalarKey("maxRelativeResidual", "1e-6", "-",
                      "A pressure solve with a larger residual stops the run", 0.0, 1.0, true),
        io::typedKey("coupling", io::KeyType::Dict, "{}", "",
@@ -188,6 +200,14 @@ SolutionSettings readSolution(const io::Dictionary& dict, io::Diagnostics& diagn
   s.solver.ilutDropTolerance = r.scalar("ilutDropTolerance");
   s.solver.ilutFillFactor = static_cast<int>(r.integer("ilutFillFactor"));
   s.solver.gmresRestart = static_cast<int>(r.integer("gmresRestart"));
+  s.solver.reuseFactorisation = static_cast<int>(r.integer("reuseFactorisation"));
+  s.solver.reuseIterations = static_cast<int>(r.integer("reuseIterations"));
+  const bool direct =
+      s.solver.kind == linalg::SolverKind::UmfPack || s.solver.kind == linalg::SolverKind::Klu;
+  if (s.solver.reuseFactorisation > 0 && !direct) {
+    r.error("reuseFactorisation", linalg::reuseNeedsDirectSolverMessage(s.solver.kind));
+    s.solver.reuseFactorisation = 0;
+  }
   s.maxRelativeResidual = r.scalar("maxRelativeResidual");
   r.finish();
   io::appendSettings(settings, r, "mlpgrSolution/");

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -225,8 +226,206 @@ TEST_P(DirectBackend, RankDeficientMatrixIsReportedAsSingular) {
   }
 }
 
+/// The direct solver of `kind` keeping its LU for up to `reuse` later compute() calls.
+LinearSolverConfig reuseConfig(SolverKind kind, int reuse, int iterations = 5) {
+  LinearSolverConfig config = configFor(kind);
+  config.reuseFactorisation = reuse;
+  config.reuseIterations = iterations;
+  // GMRES to a relative residual of 1e-12: with cond(A) ~ 1e3 its solution is within ~1e-9
+  // (relative) of the exact one, so it must match a fresh LU solve to 1e-8.
+  config.tolerance = 1e-12;
+  return config;
+}
+
+/// A with every stored value scaled by 1 + amplitude * u, u uniform in [-1, 1] (fixed seed): a
+/// matrix drifting the way the pressure matrix of a moving particle cloud does.
+SparseMatrix perturbed(const SparseMatrix& A, double amplitude, unsigned seed) {
+  SparseMatrix B = A;
+  B.makeCompressed();
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (Eigen::Index k = 0; k < B.nonZeros(); ++k) B.valuePtr()[k] *= 1.0 + amplitude * uniform(generator);
+  return B;
+}
+
+/// The solution of A x = b by a fresh LU (no reuse): the reference of the reuse tests.
+Vector freshDirectSolution(SolverKind kind, const SparseMatrix& A, const Vector& b) {
+  auto solver = makeLinearSolver(configFor(kind));
+  solver->compute(A);
+  Vector x;
+  solver->solve(b, x);
+  return x;
+}
+
+// Slowly drifting matrices (values scaled by 1 + 1e-4 k random per entry, k = 1..6, then one with
+// an entry moved: a changed pattern of the same size), two right-hand sides per compute() as in the
+// NSCP coupling, each warm-started from the previous solution: every GMRES solve with the kept LU
+// must match a fresh LU solve to 1e-8 (reuseConfig), and one factorisation must serve them all
+// (reuseFactorisation 10 > 7 later compute() calls). With cond(A) ~ 1e3 a drift of 1e-4 k gives
+// GMRES 4-6 iterations from the O(1) residual of a new right-hand side to 1e-12 (reuseIterations 8
+// leaves room; a drift of 1e-3 k needs 6-9 and refactorises, which the abrupt-change test covers).
+TEST_P(DirectBackend, ReusedFactorisationMatchesAFreshDirectSolve) {
+  const SparseMatrix A = convectionDiffusion();
+  std::vector<SparseMatrix> sequence;
+  for (int k = 0; k <= 6; ++k) sequence.push_back(perturbed(A, 1e-4 * k, 17u + static_cast<unsigned>(k)));
+  sequence.push_back(withEntryMoved(sequence.back(), 0, 1, 2));
+  ASSERT_FALSE(detail::SparsityPattern::hash(sequence.back()) == detail::SparsityPattern::hash(A));
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 10, 8));
+  Vector x;
+  int computes = 0;
+  std::vector<int> iterations;
+  for (std::size_t k = 0; k < sequence.size(); ++k) {
+    const SparseMatrix& M = sequence[k];
+    solver->compute(M);
+    ++computes;
+    for (int rhs = 0; rhs < 2; ++rhs) {
+      const Vector b = M * exactSolution(M.rows(), 0.1 * static_cast<double>(k) + 0.5 * rhs);
+      const SolveStats stats = solver->solve(b, x);
+      EXPECT_TRUE(stats.converged);
+      EXPECT_LE(stats.relativeResidual, 1e-12) << "matrix " << k << " rhs " << rhs;
+      EXPECT_NEAR(stats.relativeResidual, (M * x - b).norm() / b.norm(),
+                  1e-3 * stats.relativeResidual + 1e-30);
+      EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), M, b)), 1e-8) << "matrix " << k;
+      if (k > 0) {
+        EXPECT_GE(stats.iterations, 1) << "a kept LU must iterate on a changed matrix";
+      }
+      iterations.push_back(stats.iterations);
+    }
+  }
+  EXPECT_EQ(solver->factorisationCount(), 1)
+      << "computes " << computes << ", iterations " << ::testing::PrintToString(iterations);
+  EXPECT_EQ(solver->analysisCount(), 1);  // the moved entry was never factorised, so never analysed
+  EXPECT_EQ(solver->name(), solverKindWords().at(static_cast<std::size_t>(GetParam())));
+}
+
+// reuseFactorisation 2: an LU serves the compute() that made it and at most 2 more, so 7 compute()
+// calls of nearly the same matrix need factorisations at calls 1, 4 and 7.
+TEST_P(DirectBackend, AFactorisationServesAtMostReuseFactorisationLaterComputes) {
+  const SparseMatrix A = convectionDiffusion(20);
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 2));
+  Vector x;
+  std::vector<int> counts;
+  for (int k = 0; k < 7; ++k) {
+    const SparseMatrix M = perturbed(A, 1e-4, 5u + static_cast<unsigned>(k));
+    solver->compute(M);
+    const Vector b = M * exactSolution(M.rows(), 0.3 * k);
+    const SolveStats stats = solver->solve(b, x);
+    EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), M, b)), 1e-8);
+    EXPECT_EQ(stats.factorisations, solver->factorisationCount());  // the count the logs print
+    counts.push_back(solver->factorisationCount());
+  }
+  EXPECT_EQ(counts, (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
+}
+
+// An abrupt change (diagonal times 10: A_old^-1 A is far from the identity) makes GMRES with the kept
+// LU either exceed reuseIterations (then the next compute() factorises) or miss the tolerance within
+// max(2 reuseIterations, 10) iterations (then solve() factorises at once). Either way the answer must
+// match a fresh LU solve to 1e-8, and after the next compute() of the new matrix the solver must be on
+// a factorisation of it: 2 factorisations in all, and a 1-iteration solve.
+TEST_P(DirectBackend, AbruptlyDifferentMatrixMakesTheSolverRefactorise) {
+  const SparseMatrix A = convectionDiffusion();
+  const int reuseIterations = 2;
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 10, reuseIterations));
+  solver->compute(A);
+  Vector x;
+  solver->solve(A * exactSolution(A.rows()), x);
+  SparseMatrix B = A;
+  B.diagonal() *= 10.0;
+  solver->compute(B);
+  EXPECT_EQ(solver->factorisationCount(), 1);  // kept: nothing says yet that it will not do
+  const Vector b = B * exactSolution(B.rows(), 1.0);
+  const SolveStats abrupt = solver->solve(b, x);
+  EXPECT_TRUE(abrupt.iterations > reuseIterations || solver->factorisationCount() == 2)
+      << abrupt.iterations << " iterations, " << solver->factorisationCount() << " factorisations";
+  EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), B, b)), 1e-8);
+  solver->compute(B);
+  const Vector b2 = B * exactSolution(B.rows(), 2.0);
+  const SolveStats next = solver->solve(b2, x);
+  EXPECT_EQ(solver->factorisationCount(), 2);
+  EXPECT_EQ(next.iterations, 1);  // a fresh LU (direct solve) or B's own LU (one GMRES step)
+  EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), B, b2)), 1e-8);
+}
+
+// A singular NEW matrix while an LU of a good one is kept: GMRES cannot reach the tolerance (the
+// right-hand side is outside the range), so solve() factorises the new matrix, which must report it
+// exactly as without reuse; a solve after that error must not return a stale solution either.
+TEST_P(DirectBackend, SingularNewMatrixWithAKeptFactorisationIsReported) {
+  const SparseMatrix good = convectionDiffusion(10);
+  SparseMatrix zeroRow = good;
+  zeroRow.prune([](Eigen::Index row, Eigen::Index, double) { return row != 37; });
+  SparseMatrix rows = good.transpose();
+  Eigen::SparseMatrix<double> copy = rows;
+  copy.col(12) = rows.col(11);
+  SparseMatrix rankDeficient = copy.transpose();
+  rankDeficient.makeCompressed();
+  Vector b = Vector::Ones(good.rows());
+  b(12) = 2.0;  // outside the range of the rank-deficient matrix (rows 11 and 12 are equal)
+  for (const SparseMatrix* singular : {&zeroRow, &rankDeficient}) {
+    auto solver = makeLinearSolver(reuseConfig(GetParam(), 10));
+    solver->compute(good);
+    Vector x;
+    solver->solve(b, x);
+    try {
+      solver->compute(*singular);
+      solver->solve(b, x);
+      FAIL() << solver->name() << " returned a solution of a singular system";
+    } catch (const NumericalError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find("pressure matrix is singular"), std::string::npos) << message;
+    }
+    EXPECT_THROW(solver->solve(b, x), NumericalError);
+  }
+}
+
+// The original singular tests with reuse on: the first compute() always factorises, so the same
+// errors must come (from compute() or from the residual of the first solve).
+TEST_P(DirectBackend, SingularFirstMatrixIsReportedWithReuseOn) {
+  SparseMatrix zeroRow = convectionDiffusion(10);
+  zeroRow.prune([](Eigen::Index row, Eigen::Index, double) { return row != 37; });
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 10));
+  EXPECT_THROW(solver->compute(zeroRow), NumericalError);
+  Vector x;
+  EXPECT_THROW(solver->solve(Vector::Ones(zeroRow.rows()), x), NumericalError);
+}
+
 INSTANTIATE_TEST_SUITE_P(Direct, DirectBackend, ::testing::Values(SolverKind::UmfPack, SolverKind::Klu),
                          kindName);
+
+// reuseFactorisation is a direct-solver setting: with a Krylov or BoomerAMG solver it is an
+// InputError naming the key and the solvers it applies to (checked before hypre's availability).
+TEST(LinearSolverConfig, ReuseFactorisationWithAnIterativeSolverIsAnInputError) {
+  for (SolverKind kind : {SolverKind::BiCgStab, SolverKind::Gmres, SolverKind::BoomerAmg}) {
+    LinearSolverConfig config = configFor(kind);
+    config.reuseFactorisation = 3;
+    try {
+      makeLinearSolver(config);
+      FAIL() << "expected InputError for " << solverKindWords().at(static_cast<std::size_t>(kind));
+    } catch (const InputError& error) {
+      const std::string expected =
+          "reuseFactorisation applies to the direct solvers UMFPACK and KLU only, not to " +
+          solverKindWords().at(static_cast<std::size_t>(kind));
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+    }
+  }
+}
+
+TEST(LinearSolverConfig, NegativeReuseSettingsAreInputErrors) {
+  LinearSolverConfig config = configFor(SolverKind::UmfPack);
+  config.reuseFactorisation = -1;
+  try {
+    makeLinearSolver(config);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "reuseFactorisation must be >= 0, got -1");
+  }
+  config.reuseFactorisation = 5;
+  config.reuseIterations = 0;
+  EXPECT_THROW(makeLinearSolver(config), InputError);
+  config.reuseIterations = 1;
+  EXPECT_NO_THROW(makeLinearSolver(config));
+  config.kind = SolverKind::Klu;
+  EXPECT_NO_THROW(makeLinearSolver(config));
+}
 
 class KrylovBackend : public ::testing::TestWithParam<SolverKind> {};
 
