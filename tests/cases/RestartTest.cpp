@@ -6,6 +6,9 @@
 // the state), so the comparison is bitwise, with threads as without.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "../support/CaseRunner.hpp"
 
 using namespace mlpgr;
@@ -21,8 +24,11 @@ void shortenSolitaryWave(testsupport::CaseRunner& c) {
   c.set("system/controlDict", "writeInterval", "0.1");
 }
 
+/// Runs the template whole and split at splitTime (restart from latestTime) and compares the particles
+/// at endTime: bitwise with tolerance 0, else positions [m], velocities [m/s] and pressures [Pa]
+/// within tolerance times the largest magnitude of each field.
 void expectSplitRunMatches(const std::string& templateName, double splitTime, double endTime,
-                           void (*edit)(testsupport::CaseRunner&)) {
+                           void (*edit)(testsupport::CaseRunner&), double tolerance = 0.0) {
   testsupport::CaseRunner whole(templateName, "restartWhole_" + templateName);
   if (edit) edit(whole);
   whole.set("system/controlDict", "endTime", std::to_string(endTime));
@@ -38,11 +44,18 @@ void expectSplitRunMatches(const std::string& templateName, double splitTime, do
   ASSERT_NEAR(whole.times().back().time, endTime, 1e-12);
   ASSERT_NEAR(split.times().back().time, endTime, 1e-12);
   ASSERT_EQ(a.size(), b.size());
+  double maxX = 0.0, maxU = 0.0, maxP = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    maxX = std::max(maxX, a.position[i].norm());
+    maxU = std::max(maxU, a.velocity[i].norm());
+    maxP = std::max(maxP, std::abs(a.pressure[i]));
+  }
   std::size_t differing = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    differing += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
-                 a.pressure[i] != b.pressure[i] || a.kind[i] != b.kind[i];
-  EXPECT_EQ(differing, 0u) << "particles differ after the restart";
+    differing += (a.position[i] - b.position[i]).norm() > tolerance * maxX ||
+                 (a.velocity[i] - b.velocity[i]).norm() > tolerance * maxU ||
+                 std::abs(a.pressure[i] - b.pressure[i]) > tolerance * maxP || a.kind[i] != b.kind[i];
+  EXPECT_EQ(differing, 0u) << "particles differ after the restart (relative tolerance " << tolerance << ")";
 }
 
 }  // namespace
@@ -73,4 +86,19 @@ TEST(FluidRestart, CoupledCorotationalPlateSplitRunMatchesBitwise) {
 TEST(FluidRestart, SolitaryWaveSplitWhileThePistonMovesMatchesBitwise) {
   // At t = 2 s the piston is near its peak speed (the crest leaves the paddle at about 2.4 s).
   expectSplitRunMatches("solitaryWaveFlatBed", 2.0, 2.4, &shortenSolitaryWave);
+}
+
+TEST(FluidRestart, SolitaryWaveWithReusedFactorisationsMatchesToTheSolverTolerance) {
+  // With reuseFactorisation the restarted run begins with a fresh LU where the uninterrupted run
+  // still had a kept one, so its GMRES solves differ at the level of the tolerance (1e-10 relative
+  // residual, cond(A) ~ 1e3-1e4): 1e-6 of each field's largest value leaves room for 20 steps of that.
+  expectSplitRunMatches(
+      "solitaryWaveFlatBed", 2.0, 2.4,
+      [](testsupport::CaseRunner& c) {
+        shortenSolitaryWave(c);
+        ASSERT_EQ(c.replace("system/mlpgrSolution", "pressureSolver  UMFPACK;",
+                            "pressureSolver  UMFPACK;\nreuseFactorisation 10;"),
+                  1);
+      },
+      1e-6);
 }
