@@ -503,6 +503,8 @@ std::vector<std::string> FluidSolver::stepReport() const {
   l1 << ", max |U| " << stats_.maxSpeed << " m/s";
   l2 << linearSolver_->name() << ": solving for p, relative residual = " << stats_.solve.relativeResidual
      << ", iterations " << stats_.solve.iterations;
+  if (config_.solution.solver.reuseFactorisation > 0)
+    l2 << ", LU factorisations so far " << stats_.solve.factorisations;
   return {l1.str(), l2.str()};
 }
 
