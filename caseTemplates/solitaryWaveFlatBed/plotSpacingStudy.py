@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Crest heights against x for the spacing study (reference/spacingStudy.csv): densityWeight 0 and 0.2
-at dx = 0.05 and 0.03 m, the dx -> 0 Richardson extrapolation of the densityWeight 0 pair (first order,
-the order the pair itself shows), and the FNPT crest heights (reference/crestHeights.csv).
-Writes figures/spacingStudy.png and prints the extrapolation. Run with /usr/bin/python3 (matplotlib)."""
+at dx = 0.05 and 0.03 m (and densityWeight 0 at 0.02 m when the file has it), the dx -> 0 Richardson
+extrapolation of the densityWeight 0 pair 0.05 / 0.03 m (first order, the order the pair shows against
+FNPT), the order of the three densityWeight 0 spacings among themselves (no reference needed), and
+the FNPT crest heights (reference/crestHeights.csv).
+Writes figures/spacingStudy.png and prints the figures. Run with /usr/bin/python3 (matplotlib)."""
 import os
 
 import matplotlib
@@ -21,8 +23,24 @@ fnpt = np.column_stack([gauges, [float(r[1]) - 1.0 for r in rows]])
 
 
 def crests(weight, dx):
-    row = study[(study[:, 0] == weight) & (np.isclose(study[:, 1], dx))][0]
-    return row[2:5]
+    rows = study[(study[:, 0] == weight) & (np.isclose(study[:, 1], dx))]
+    return rows[0][2:5] if len(rows) else None
+
+
+def observedOrder(h, c):
+    """Order p of c(h) = c0 - C h^p through three spacings h (descending), by bisection on p."""
+    target = (c[0] - c[1]) / (c[1] - c[2])
+    ratio = lambda p: (h[0] ** p - h[1] ** p) / (h[1] ** p - h[2] ** p)
+    lo, hi = 0.05, 6.0
+    if (ratio(lo) - target) * (ratio(hi) - target) > 0:
+        return float("nan")
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if (ratio(lo) - target) * (ratio(mid) - target) <= 0:
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi)
 
 
 coarse, fine = crests(0.0, 0.05), crests(0.0, 0.03)
@@ -32,12 +50,22 @@ for x, p, e, f in zip(gauges, order, extrapolated, fnpt[:, 1]):
     print("x = %2.0f m: observed order %.2f, extrapolated crest %.4f m, FNPT %.3f m (%+.1f %%)"
           % (x, p, e, f, 100.0 * (e - f) / f))
 
+finest = crests(0.0, 0.02)
+if finest is not None:
+    for x, a, b, c, f in zip(gauges, coarse, fine, finest, fnpt[:, 1]):
+        p = observedOrder([0.05, 0.03, 0.02], [a, b, c])
+        limit = c + (c - b) * 0.02**p / (0.03**p - 0.02**p)  # c(h) = limit - C h^p through the three
+        print("x = %2.0f m: dx 0.05 / 0.03 / 0.02 m give %.4f / %.4f / %.4f m, order among themselves %.2f, "
+              "extrapolated %.4f m (FNPT %+.1f %%); dx 0.02 against FNPT %+.1f %%"
+              % (x, a, b, c, p, limit, 100.0 * (limit - f) / f, 100.0 * (c - f) / f))
+
 fig, ax = plt.subplots(figsize=(7, 4.2))
 ax.plot(fnpt[:, 0], fnpt[:, 1], "ks-", lw=2, label="FNPT (paper Sec. 5.1)")
 for weight, style in ((0.2, "--"), (0.0, "-")):
-    for dx, colour in ((0.05, "tab:blue"), (0.03, "tab:red")):
-        ax.plot(gauges, crests(weight, dx), style, color=colour, marker="o",
-                label="densityWeight %g, dx = %g m" % (weight, dx))
+    for dx, colour in ((0.05, "tab:blue"), (0.03, "tab:red"), (0.02, "tab:purple")):
+        if crests(weight, dx) is not None:
+            ax.plot(gauges, crests(weight, dx), style, color=colour, marker="o",
+                    label="densityWeight %g, dx = %g m" % (weight, dx))
 ax.plot(gauges, extrapolated, ":", color="tab:green", marker="D", lw=2,
         label="densityWeight 0, extrapolated to dx -> 0")
 ax.set_xlabel("gauge position x [m]")
