@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/Error.hpp"
 
@@ -218,43 +219,39 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
 }
 
 void PressureEquation::buildMatrix(std::size_t n) {
-  // Compact the rows in place (each row only moves towards the front): CSR in outer_, cols_, vals_.
-  outer_.resize(n + 1);
-  std::int64_t out = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int64_t start = rowStart_[i];
-    const std::int32_t count = rowCount_[i];
-    for (std::int32_t k = 0; k < count; ++k) {
-      cols_[static_cast<std::size_t>(out + k)] = cols_[static_cast<std::size_t>(start + k)];
-      vals_[static_cast<std::size_t>(out + k)] = vals_[static_cast<std::size_t>(start + k)];
-    }
-    outer_[i] = static_cast<int>(out);
-    out += count;
-  }
-  outer_[n] = static_cast<int>(out);
-  transposeIntoMatrix(n, static_cast<std::size_t>(out));
-}
-
-void PressureEquation::transposeIntoMatrix(std::size_t n, std::size_t nonZeros) {
-  // CSR -> CSC by a counting sort on the column, written straight into matrix_'s arrays: their
-  // capacity is kept from step to step (resize() keeps the value storage), so there is no temporary
-  // copy of the matrix and no allocation once the largest matrix has been seen. Rows are visited in
-  // order, so the row indices ascend within each column (as UMFPACK and KLU expect).
+  // The rows sit in cols_ / vals_ at rowStart_[i], rowCount_[i] entries each (capacity from the
+  // neighbour list). They are transposed into CSC by a counting sort on the column, written straight
+  // into matrix_'s arrays: their capacity is kept from step to step (resize() keeps the value
+  // storage), so there is no temporary copy of the matrix and no allocation once the largest matrix
+  // has been seen. Rows are visited in order, so the row indices ascend within each column (as
+  // UMFPACK and KLU expect).
+  std::size_t nonZeros = 0;
+  for (std::size_t i = 0; i < n; ++i) nonZeros += static_cast<std::size_t>(rowCount_[i]);
   const auto size = static_cast<Eigen::Index>(n);
   matrix_.resize(size, size);  // zeroes the column pointers
   matrix_.resizeNonZeros(static_cast<Eigen::Index>(nonZeros));
   int* columnStart = matrix_.outerIndexPtr();
   int* rowIndex = matrix_.innerIndexPtr();
   double* value = matrix_.valuePtr();
-  for (std::size_t k = 0; k < nonZeros; ++k) ++columnStart[cols_[k] + 1];
+  const auto rowEntries = [this](std::size_t i) {
+    const std::int32_t* first = cols_.data() + rowStart_[i];
+    return std::pair(first, first + rowCount_[i]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [first, last] = rowEntries(i);
+    for (const std::int32_t* c = first; c != last; ++c) ++columnStart[*c + 1];
+  }
   for (std::size_t c = 0; c < n; ++c) columnStart[c + 1] += columnStart[c];
   // columnStart[c] serves as the fill cursor of column c; afterwards it holds the start of c + 1.
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = outer_[i]; k < outer_[i + 1]; ++k) {
-      const int position = columnStart[cols_[static_cast<std::size_t>(k)]]++;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [first, last] = rowEntries(i);
+    const double* rowValue = vals_.data() + rowStart_[i];
+    for (const std::int32_t* c = first; c != last; ++c) {
+      const int position = columnStart[*c]++;
       rowIndex[position] = static_cast<int>(i);
-      value[position] = vals_[static_cast<std::size_t>(k)];
+      value[position] = rowValue[c - first];
     }
+  }
   for (std::size_t c = n; c > 0; --c) columnStart[c] = columnStart[c - 1];
   columnStart[0] = 0;
 }

@@ -91,17 +91,16 @@ class PressureEquation {
   double dummyRhs(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                   const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity, double dt) const;
   void buildMatrix(std::size_t n);
-  void transposeIntoMatrix(std::size_t n, std::size_t nonZeros);
 
   PressureEquationSettings settings_;
   MlsShapeFunctions mls_;
   std::vector<Vec2> circle_;  ///< unit vectors e_k = (cos 2 pi k / K, sin 2 pi k / K) of the Rankine circle
   std::vector<RowType> rowType_;
   const std::uint8_t* active_ = nullptr;
-  // Per-row entries in CSR form with capacity from the neighbour list, compacted into matrix_.
+  // Per-row entries (row i: rowCount_[i] entries from rowStart_[i]), capacity from the neighbour
+  // list; buildMatrix() transposes them into matrix_.
   std::vector<std::int64_t> rowStart_;
   std::vector<std::int32_t> rowCount_;
-  std::vector<int> outer_;
   std::vector<std::int32_t> cols_;
   std::vector<double> vals_;
   linalg::Vector rhs_;
