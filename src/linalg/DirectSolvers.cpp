@@ -68,22 +68,20 @@ class RightPreconditionedGmres {
     residual_.resize(n);
   }
 
-  /// |A x - b| (absolute), into the kept residual vector.
+  /// |b - A x| (absolute); the residual b - A x is kept for the next cycle().
   double residualNorm(const SparseMatrix& A, const Vector& b, const Vector& x) {
     residual_.noalias() = A * x;
-    residual_ -= b;
+    residual_ = b - residual_;
     return residual_.norm();
   }
 
   /// One GMRES cycle from the guess x with at most `maxIterations` (<= restart) iterations, stopping
   /// when GMRES's residual estimate (with a right preconditioner: the true residual |b - A x| in
-  /// exact arithmetic) is <= `target` (absolute). `precondition(v, z)` sets z = M^-1 v. Returns the
-  /// iterations done (0: none needed).
+  /// exact arithmetic) is <= `target` (absolute). It starts from the residual of x kept by the last
+  /// residualNorm(A, b, x) call, which the caller makes before every cycle (to test the true
+  /// residual). `precondition(v, z)` sets z = M^-1 v. Returns the iterations done (0: none needed).
   template <class Precondition>
-  int cycle(const SparseMatrix& A, const Vector& b, Vector& x, double target, int maxIterations,
-            Precondition&& precondition) {
-    residual_.noalias() = A * x;
-    residual_ = b - residual_;
+  int cycle(const SparseMatrix& A, Vector& x, double target, int maxIterations, Precondition&& precondition) {
     const double beta = residual_.norm();
     if (!(beta > target) || !std::isfinite(beta)) return 0;
     basis_.col(0) = residual_ / beta;
@@ -237,7 +235,7 @@ class DirectSolver final : public LinearSolver {
       };
       while (stats.relativeResidual > tolerance_ && stats.iterations < laggedIterationLimit_ && !luFailed) {
         const int cycleIterations =
-            gmres_.cycle(A, b, x, tolerance_ * scale, laggedIterationLimit_ - stats.iterations, precondition);
+            gmres_.cycle(A, x, tolerance_ * scale, laggedIterationLimit_ - stats.iterations, precondition);
         stats.iterations += cycleIterations;
         stats.relativeResidual = gmres_.residualNorm(A, b, x) / scale;
         if (cycleIterations == 0 || !std::isfinite(stats.relativeResidual)) break;  // stagnation or NaN
