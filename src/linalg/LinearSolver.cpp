@@ -44,17 +44,16 @@ void validate(const LinearSolverConfig& config) {
   if (config.reuseIterations < 1) {
     throw InputError("reuseIterations must be >= 1, got " + std::to_string(config.reuseIterations));
   }
-  const bool direct = config.kind == SolverKind::UmfPack || config.kind == SolverKind::Klu;
-  if (config.reuseFactorisation > 0 && !direct) {
-    throw InputError(reuseNeedsDirectSolverMessage(config.kind));
-  }
+  if (const std::string why = reuseFactorisationProblem(config); !why.empty()) throw InputError(why);
 }
 
 }  // namespace
 
-std::string reuseNeedsDirectSolverMessage(SolverKind kind) {
-  return "reuseFactorisation " + std::string("applies to the direct solvers UMFPACK and KLU only, not to ") +
-         solverKindWords().at(static_cast<std::size_t>(kind)) + " (set reuseFactorisation 0)";
+std::string reuseFactorisationProblem(const LinearSolverConfig& config) {
+  const bool direct = config.kind == SolverKind::UmfPack || config.kind == SolverKind::Klu;
+  if (config.reuseFactorisation <= 0 || direct) return "";
+  return "reuseFactorisation applies to the direct solvers UMFPACK and KLU only, not to " +
+         solverKindWords().at(static_cast<std::size_t>(config.kind)) + " (set reuseFactorisation 0)";
 }
 
 std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverConfig& config) {

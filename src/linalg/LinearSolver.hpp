@@ -71,8 +71,9 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverConfig& config)
 /// (listed even when the build has no hypre, so that a case asking for it gets a clear error).
 SolverKind solverKindFromWord(const std::string& word);
 std::vector<std::string> solverKindWords();
-/// The InputError text for reuseFactorisation > 0 with a solver that is not UMFPACK or KLU.
-std::string reuseNeedsDirectSolverMessage(SolverKind kind);
+/// Why config.reuseFactorisation cannot be used with config.kind (it needs UMFPACK or KLU); empty when
+/// it can. makeLinearSolver() throws it as an InputError; the dictionary reader reports it at its key.
+std::string reuseFactorisationProblem(const LinearSolverConfig& config);
 /// True when the build has the hypre BoomerAMG backend (CMake found libhypre-dev).
 bool boomerAmgAvailable();
 

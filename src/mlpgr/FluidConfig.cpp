@@ -202,10 +202,8 @@ SolutionSettings readSolution(const io::Dictionary& dict, io::Diagnostics& diagn
   s.solver.gmresRestart = static_cast<int>(r.integer("gmresRestart"));
   s.solver.reuseFactorisation = static_cast<int>(r.integer("reuseFactorisation"));
   s.solver.reuseIterations = static_cast<int>(r.integer("reuseIterations"));
-  const bool direct =
-      s.solver.kind == linalg::SolverKind::UmfPack || s.solver.kind == linalg::SolverKind::Klu;
-  if (s.solver.reuseFactorisation > 0 && !direct) {
-    r.error("reuseFactorisation", linalg::reuseNeedsDirectSolverMessage(s.solver.kind));
+  if (const std::string why = linalg::reuseFactorisationProblem(s.solver); !why.empty()) {
+    r.error("reuseFactorisation", why);
     s.solver.reuseFactorisation = 0;
   }
   s.maxRelativeResidual = r.scalar("maxRelativeResidual");
