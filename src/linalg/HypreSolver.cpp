@@ -177,15 +177,15 @@ class HypreMatrix {
   /// previous one (or there was none).
   bool assign(const SparseMatrix& A) {
     const int n = static_cast<int>(A.rows());
-    std::vector<HYPRE_Int> slots = rowPointers(A);  // n + 1 entries, the only scratch array
+    rowPointers(A, slots_);  // n + 1 entries, the only scratch array (kept: no allocation per step)
     const bool sameRows =
-        matrix_ != nullptr && rows() == n && std::equal(slots.begin(), slots.end(), rowStart());
+        matrix_ != nullptr && rows() == n && std::equal(slots_.begin(), slots_.end(), rowStart());
     if (!sameRows) {
       create(n, static_cast<int>(A.nonZeros()));
-      std::copy(slots.begin(), slots.end(), rowStart());
+      std::copy(slots_.begin(), slots_.end(), rowStart());
     }
-    firstFreeSlots(A, slots);
-    const bool sameColumns = scatter(A, slots);
+    firstFreeSlots(A, slots_);
+    const bool sameColumns = scatter(A, slots_);
     return !(sameRows && sameColumns);
   }
 
@@ -205,13 +205,13 @@ class HypreMatrix {
   hypre_CSRMatrix* diag() const { return hypre_ParCSRMatrixDiag(matrix_); }
   HYPRE_Int* rowStart() { return hypre_CSRMatrixI(diag()); }
 
-  /// CSR row pointers of A (column-major): a count of the entries in each row, then a prefix sum.
-  static std::vector<HYPRE_Int> rowPointers(const SparseMatrix& A) {
-    std::vector<HYPRE_Int> start(static_cast<std::size_t>(A.rows()) + 1, 0);
+  /// CSR row pointers of A (column-major) into `start`: a count of the entries in each row, then a
+  /// prefix sum.
+  static void rowPointers(const SparseMatrix& A, std::vector<HYPRE_Int>& start) {
+    start.assign(static_cast<std::size_t>(A.rows()) + 1, 0);
     const int* inner = A.innerIndexPtr();
     for (Eigen::Index k = 0; k < A.nonZeros(); ++k) ++start[static_cast<std::size_t>(inner[k]) + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
-    return start;
   }
 
   /// A new n x n matrix with nonZeros entries, all on this rank (no off-diagonal block).
@@ -259,6 +259,7 @@ class HypreMatrix {
   }
 
   HYPRE_ParCSRMatrix matrix_ = nullptr;
+  std::vector<HYPRE_Int> slots_;  ///< row pointers of the incoming matrix, then each row's fill cursor
 };
 
 /// hypre GMRES(k) with a BoomerAMG preconditioner on a hypre copy of the pressure matrix.
