@@ -250,10 +250,12 @@ def readReference(path):
 # ---------------------------------------------------------------------------------------------- series
 
 class Series:
-  """One curve: label, time, values, unit and the column name it came from."""
+  """One curve: label, time, values, unit, the column name it came from and the subplot group it
+  belongs to (the column, or 'name: column' with several -name; the same for every -case)."""
 
-  def __init__(self, label, time, values, unit, column, reference=False):
+  def __init__(self, label, time, values, unit, column, reference=False, group=None):
     self.label = label
+    self.group = group or column
     self.time = time
     self.values = values
     self.unit = unit
@@ -291,7 +293,8 @@ def probeSeries(args):
         label = column if len(args.case) == 1 else f"{caseLabel(case)}: {column}"
         if len(args.name) > 1 and len(args.case) == 1:
           label = f"{name}: {column}"
-        series.append(Series(label, table.time, values, table.unit(column), column))
+        group = f"{name}: {column}" if len(args.name) > 1 else column
+        series.append(Series(label, table.time, values, table.unit(column), column, group=group))
   return series, tables
 
 
@@ -351,9 +354,15 @@ def drawSeries(axes, curves):
 
 
 def subplotGroups(probes, references):
-  """[(title, curves)]: one group per probe column, with the reference columns of the same name, or
-  else the reference column at the same position."""
-  groups = [(p.label, [p]) for p in probes]
+  """[(title, curves)]: one group per probe column (the runs of several -case overlaid in it), with
+  the reference columns of the same name, or else the reference column at the same position."""
+  groups = []
+  for probe in probes:
+    matches = [g for g in groups if g[0] == probe.group]
+    if matches:
+      matches[0][1].append(probe)
+    else:
+      groups.append((probe.group, [probe]))
   for index, reference in enumerate(references):
     matches = [g for g in groups if g[1][0].column == reference.column]
     target = matches or ([groups[index % len(groups)]] if groups else [])
@@ -417,7 +426,7 @@ def parseArguments(argv):
   parser.add_argument("-referenceColumns", help="comma-separated reference columns (default: all)")
   parser.add_argument("-shift", type=float, default=0.0, metavar="VALUE",
                       help="add VALUE [s] to the time of the references (default 0)")
-  parser.add_argument("-subplots", action="store_true", help="one subplot per probe column")
+  parser.add_argument("-subplots", action="store_true", help="one subplot per probe column (several -case overlaid in it)")
   parser.add_argument("-list", action="store_true", help="print the columns and their units, then exit")
   parser.add_argument("-xlabel", help="x-axis label (default from the header: t [s])")
   parser.add_argument("-ylabel", help="y-axis label (default from the header)")

@@ -123,6 +123,22 @@ class ProbeTest(unittest.TestCase):
       self.assertEqual(imageChecks.size(output), (700, 400))
       imageChecks.assertNotBlank(self, output)
 
+  def test_subplotsOverlayTheCasesOfOneColumn(self):
+    # Two runs of the same probes: one subplot per column, each holding that column of both runs
+    # (and the reference of the same name); labels keep the case names apart.
+    times = np.arange(0, 1.0001, 0.1)
+    other = os.path.join(self.folder, "finer")
+    for case in (self.case, other):
+      writeProbeFile(case, 0, times, sineRows(times))
+    args = plotProbes.parseArguments(["-case", self.case, "-case", other, "-name", "waveGauges",
+                                      "-columns", "eta_10,eta_20", "-subplots"])
+    probes, _ = plotProbes.probeSeries(args)
+    reference = plotProbes.Series("exact", times, 0 * times, "m", "eta_20", reference=True)
+    groups = plotProbes.subplotGroups(probes, [reference])
+    self.assertEqual([title for title, _ in groups], ["eta_10", "eta_20"])
+    self.assertEqual([c.label for c in groups[0][1]], ["case: eta_10", "finer: eta_10"])
+    self.assertEqual([c.label for c in groups[1][1]], ["case: eta_20", "finer: eta_20", "exact"])
+
   def test_missingColumnListsColumns(self):
     writeProbeFile(self.case, 0, [0, 1], sineRows([0, 1]))
     result = plot("-case", self.case, "-name", "waveGauges", "-columns", "eta_10,eta_99",
