@@ -7,12 +7,15 @@
 
 namespace mlpgr::method {
 
-/// w(s) = 1 - 6 s^2 + 8 s^3 - 3 s^4 for s <= 1.
-inline double quarticSpline(double s) {
-  if (s >= 1.0) return 0.0;
+/// The quartic spline's polynomial 1 - 6 s^2 + 8 s^3 - 3 s^4, without the test s < 1 (callers that
+/// select on s < 1 themselves: it is 0 at s = 1).
+inline double quarticSplinePolynomial(double s) {
   const double s2 = s * s;
   return 1.0 - 6.0 * s2 + 8.0 * s2 * s - 3.0 * s2 * s2;
 }
+
+/// w(s) = 1 - 6 s^2 + 8 s^3 - 3 s^4 for s <= 1.
+inline double quarticSpline(double s) { return s >= 1.0 ? 0.0 : quarticSplinePolynomial(s); }
 
 /// w(s) = 2/3 - 4 s^2 + 4 s^3 (s <= 1/2), 4/3 - 4 s + 4 s^2 - 4/3 s^3 (1/2 < s <= 1).
 inline double cubicSpline(double s) {

@@ -45,6 +45,22 @@ struct MlsResult {
   MlsCandidates gathered;  ///< used by the single-point evaluate()
 };
 
+/// Linear-basis shape functions at P points centre + offset_p of one gathered candidate set (the
+/// Rankine circle of a pressure row), computed together. Arrays are candidate-major, lane p of a
+/// candidate's P entries being point p, so the loops run across the points (vectorisable) while
+/// every point's sums run over the candidates in evaluate()'s order. A candidate outside a point's
+/// support has weight exactly 0 there instead of being dropped, which adds only exact zeros to
+/// those sums: the shape functions are evaluate()'s bit for bit. Grown only (no allocation after
+/// warm-up).
+struct MlsPointFits {
+  std::size_t points = 0, count = 0;  ///< P and the number of candidates
+  std::vector<double> phi;            ///< phi[j P + p] = Phi_j(centre + offset_p); 0 outside the support
+  // Scratch (same layout): scaled offsets (x_j - x_p) / rw and weights; per point: the offsets
+  // [m], the 6 moment sums (moment[k P + p]), the candidates in support, the inverse's column.
+  std::vector<double> qx, qz, weight;
+  std::vector<double> offsetX, offsetZ, moment, inSupport, c0, c1, c2;
+};
+
 class MlsShapeFunctions {
  public:
   MlsShapeFunctions(MlsBasis basis, double conditionLimit = 1e-8)
@@ -66,6 +82,13 @@ class MlsShapeFunctions {
   /// evaluate() at x with the same candidates, up to round-off.
   void evaluate(const MlsCandidates& candidates, const Vec2& offset, double rw, bool gradients,
                 MlsResult& out) const;
+
+  /// Linear-basis shape functions at the `points` points candidates.centre + offsets[p] [m] (no
+  /// gradients): equal to evaluate() at each of them. False, leaving `out` unusable, with the
+  /// quadratic basis or when a point's fit would not be the linear one (fewer than 3 candidates in support or a near-singular
+  /// moment matrix): the caller then evaluates the points one by one, with evaluate()'s fallbacks.
+  bool fitLinearAt(const MlsCandidates& candidates, const Vec2* offsets, std::size_t points, double rw,
+                   MlsPointFits& out) const;
 
   MlsBasis basis() const { return basis_; }
 

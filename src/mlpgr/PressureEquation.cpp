@@ -13,6 +13,9 @@ using particles::Kind;
 struct PressureEquation::RowWork {
   MlsCandidates candidates;  ///< the row's candidates, gathered once for the K + 1 evaluations
   MlsResult mls;
+  MlsPointFits circleFits;          ///< the K circle points' linear fits, computed together
+  std::vector<Vec2> circlePoints;   ///< R e_k [m]
+  std::vector<double> circleUx, circleUz;  ///< u* interpolated at the circle points [m/s]
   std::vector<double> coef;
   double rhs = 0.0;
   std::size_t lowerOrder = 0, shepard = 0, empty = 0;
@@ -87,20 +90,52 @@ void PressureEquation::innerRow(std::size_t i, const std::vector<Vec2>& position
   w.count(w.mls, settings_.basis);
   for (std::size_t k = 0; k < w.mls.nodes.size(); ++k)
     w.coef[static_cast<std::size_t>(w.mls.local[k])] -= w.mls.phi[k];
+  w.circlePoints.resize(circle_.size());
+  for (std::size_t k = 0; k < circle_.size(); ++k) w.circlePoints[k] = R * circle_[k];
+  const double flux = mls_.fitLinearAt(w.candidates, w.circlePoints.data(), circle_.size(), rw, w.circleFits)
+                          ? circleFluxTogether(uStar, perPoint, w)
+                          : circleFluxPointByPoint(uStar, rw, perPoint, w);
+  const double scale = 4.0 / (R * R);
+  for (double& c : w.coef) c *= scale;
+  w.rhs = 2.0 * settings_.rho / (R * K * dt) * flux;
+}
+
+double PressureEquation::circleFluxPointByPoint(const std::vector<Vec2>& uStar, double rw, double perPoint,
+                                                RowWork& w) const {
   double flux = 0.0;
-  for (const Vec2& e : circle_) {
-    mls_.evaluate(w.candidates, R * e, rw, false, w.mls);
+  for (std::size_t k = 0; k < circle_.size(); ++k) {
+    mls_.evaluate(w.candidates, w.circlePoints[k], rw, false, w.mls);
     w.count(w.mls, settings_.basis);
     Vec2 u = Vec2::Zero();
     for (std::size_t m = 0; m < w.mls.nodes.size(); ++m) {
       w.coef[static_cast<std::size_t>(w.mls.local[m])] += w.mls.phi[m] * perPoint;
       u += w.mls.phi[m] * uStar[static_cast<std::size_t>(w.mls.nodes[m])];
     }
-    flux += u.dot(e);
+    flux += u.dot(circle_[k]);
   }
-  const double scale = 4.0 / (R * R);
-  for (double& c : w.coef) c *= scale;
-  w.rhs = 2.0 * settings_.rho / (R * K * dt) * flux;
+  return flux;
+}
+
+double PressureEquation::circleFluxTogether(const std::vector<Vec2>& uStar, double perPoint, RowWork& w) const {
+  // The same sums as circleFluxPointByPoint, in the same order for every coefficient and every
+  // point: the candidates outside a point's support add exact zeros.
+  const MlsPointFits& fits = w.circleFits;
+  const std::size_t P = fits.points;
+  w.circleUx.assign(P, 0.0);
+  w.circleUz.assign(P, 0.0);
+  for (std::size_t j = 0; j < fits.count; ++j) {
+    const double* const phi = fits.phi.data() + j * P;
+    double& coef = w.coef[static_cast<std::size_t>(w.candidates.local[j])];
+    for (std::size_t p = 0; p < P; ++p) coef += phi[p] * perPoint;
+    const Vec2& u = uStar[static_cast<std::size_t>(w.candidates.nodes[j])];
+    for (std::size_t p = 0; p < P; ++p) {
+      w.circleUx[p] += phi[p] * u.x();
+      w.circleUz[p] += phi[p] * u.y();
+    }
+  }
+  double flux = 0.0;
+  for (std::size_t p = 0; p < P; ++p) flux += Vec2(w.circleUx[p], w.circleUz[p]).dot(circle_[p]);
+  return flux;
 }
 
 void PressureEquation::neumannRow(std::size_t i, const particles::ParticleSet& set,

@@ -86,6 +86,11 @@ class PressureEquation {
   void neumannRow(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                   const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity,
                   const particles::NeighbourList& neighbours, double dx, double dt, RowWork& work) const;
+  /// The circle part of an inner row (Eq. 13): adds perPoint Phi_j(x_i + R e_k) to the row's
+  /// coefficients and returns sum_k e_k . u*(x_i + R e_k), from the K linear fits computed together
+  /// (work.circleFits) or, where a point needs a lower order, from K separate evaluations.
+  double circleFluxTogether(const std::vector<Vec2>& uStar, double perPoint, RowWork& work) const;
+  double circleFluxPointByPoint(const std::vector<Vec2>& uStar, double rw, double perPoint, RowWork& work) const;
   /// B of a Neumann row: dp/dn = rho/dt n.(u* - U^{n+1}).
   double neumannRhs(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& uStar,
                     const std::vector<Vec2>& boundaryVelocity, double dt) const;

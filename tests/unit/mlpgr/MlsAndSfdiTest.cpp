@@ -339,6 +339,56 @@ TEST(Mls, GatheredCandidatesGiveTheSameShapeFunctionsAsSinglePointEvaluation) {
   }
 }
 
+TEST(Mls, CircleFitsTogetherEqualTheSeparateEvaluationsBitForBit) {
+  // fitLinearAt (the K circle points of a pressure row at once, every candidate in every lane)
+  // against evaluate() at each point (its support compacted): the same shape functions, exactly,
+  // and exact zeros for the candidates outside a point's support. The clouds are sparse enough
+  // (about 2 to 9 nodes in a support) that some points fall back, where fitLinearAt must refuse.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const MlsShapeFunctions mls(MlsBasis::Linear);
+  MlsCandidates gathered;
+  MlsResult single;
+  MlsPointFits together;
+  int compared = 0, refused = 0;
+  for (int cloud = 0; cloud < 40; ++cloud) {
+    const std::vector<Vec2> points = randomCloud(rng, 60 + 10 * (cloud % 8), -1.0);
+    std::vector<std::int32_t> all(points.size());
+    for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<std::int32_t>(j);
+    const Vec2 centre(0.3 + 0.4 * u(rng), 0.3 + 0.4 * u(rng));
+    MlsShapeFunctions::gather(centre, all.data(), all.data() + all.size(), points, gathered);
+    const int K = 4 + 4 * (cloud % 2);
+    std::vector<Vec2> offsets;
+    for (int k = 0; k < K; ++k) offsets.push_back(0.05 * Vec2(std::cos(2.0 * pi * k / K), std::sin(2.0 * pi * k / K)));
+    const double rw = 0.1 + 0.002 * cloud;
+    bool allLinear = true;
+    std::vector<std::vector<double>> phiOfPoint(offsets.size(), std::vector<double>(gathered.count, 0.0));
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      mls.evaluate(gathered, offsets[k], rw, false, single);
+      allLinear = allLinear && single.order == MlsOrder::Linear;
+      for (std::size_t m = 0; m < single.nodes.size(); ++m)
+        phiOfPoint[k][static_cast<std::size_t>(single.local[m])] = single.phi[m];
+    }
+    const bool accepted = mls.fitLinearAt(gathered, offsets.data(), offsets.size(), rw, together);
+    ASSERT_EQ(accepted, allLinear) << "cloud " << cloud;
+    if (!accepted) {
+      ++refused;
+      continue;
+    }
+    ASSERT_EQ(together.points, offsets.size());
+    ASSERT_EQ(together.count, gathered.count);
+    for (std::size_t k = 0; k < offsets.size(); ++k)
+      for (std::size_t j = 0; j < gathered.count; ++j) {
+        ASSERT_EQ(together.phi[j * offsets.size() + k], phiOfPoint[k][j]) << "cloud " << cloud << " point " << k;
+        ++compared;
+      }
+  }
+  EXPECT_GT(compared, 5000);  // most clouds fit linearly at every point ...
+  EXPECT_GT(refused, 0);      // ... and some do not, so the refusal is exercised
+  EXPECT_FALSE(MlsShapeFunctions(MlsBasis::Quadratic)
+                   .fitLinearAt(gathered, std::vector<Vec2>(4, Vec2::Zero()).data(), 4, 0.2, together));
+}
+
 TEST(Sfdi, ExactForLinearFieldsOnAJitteredCloudAndMpgZeroForConstants) {
   const double dx = 0.05;
   Cloud cloud(dx, 0.3, 3.0 * dx);
