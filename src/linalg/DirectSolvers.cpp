@@ -26,7 +26,9 @@
 // A GMRES solve that does not converge within max(2 reuseIterations, 10) iterations (an abrupt
 // change of the matrix, or a singular new matrix) factorises the current matrix in solve() and
 // solves directly, so the result is never worse than the direct solver's, and a singular matrix is
-// reported exactly as without reuse. factorisationCount() counts every numeric factorisation. With
+// reported exactly as without reuse. On a step that keeps the LU of an assembled matrix
+// (computeAssembled), GMRES multiplies with its compressed rows in place, in parallel: the
+// column-major copy is built only for a factorisation. factorisationCount() counts every numeric factorisation. With
 // a fresh LU, solve() is the plain direct solve. The result of a GMRES solve differs from the direct
 // one by about cond(A) * tolerance (relative). Note: UMFPACK's solve with refinement off, and KLU's,
 // use only their own factors, not the arrays of the matrix they factorised, which may be gone.
@@ -39,6 +41,7 @@
 
 #include "core/Error.hpp"
 #include "core/Threads.hpp"
+#include "linalg/AssembledMatrix.hpp"
 #include "linalg/SolverBackends.hpp"
 #include "linalg/UmfPackLu.hpp"
 
@@ -50,6 +53,26 @@ namespace {
 /// achieves ~1e-15 on any nonsingular matrix; NaN, Inf or a residual above this means the
 /// factorisation hit (near-)zero pivots: a numerically singular matrix.
 constexpr double kSingularResidualLimit = 1e-6;
+
+/// y = A x for the two forms GMRES runs on: a column-major matrix (Eigen's product, serial) and the
+/// assembled rows in place (parallel over rows; no column-major copy needed on the steps that keep
+/// an LU). Raw arrays of A's size.
+void multiply(const SparseMatrix& A, const double* x, double* y) {
+  Eigen::Map<Vector>(y, A.rows()).noalias() = A * Eigen::Map<const Vector>(x, A.cols());
+}
+
+void multiply(const CsrView& A, const double* x, double* y) {
+  constexpr int kRowsPerThreadAtLeast = 4096;  // below that a parallel region costs more than it saves
+#pragma omp parallel for schedule(static) if (A.rows >= 2 * kRowsPerThreadAtLeast)
+  for (int r = 0; r < A.rows; ++r) {
+    double sum = 0.0;
+    for (int k = A.rowStart[r]; k < A.rowStart[r + 1]; ++k) sum += A.values[k] * x[A.columns[k]];
+    y[r] = sum;
+  }
+}
+
+Eigen::Index rowsOf(const SparseMatrix& A) { return A.rows(); }
+Eigen::Index rowsOf(const CsrView& A) { return A.rows; }
 
 /// Restarted GMRES (Saad and Schultz 1986) with a fixed right preconditioner, on work arrays kept
 /// between solves (no allocation per iteration once sized). The preconditioned directions
@@ -72,8 +95,9 @@ class RightPreconditionedGmres {
   }
 
   /// |b - A x| (absolute); the residual b - A x is kept for the next cycle().
-  double residualNorm(const SparseMatrix& A, const Vector& b, const Vector& x) {
-    residual_.noalias() = A * x;
+  template <class Matrix>
+  double residualNorm(const Matrix& A, const Vector& b, const Vector& x) {
+    multiply(A, x.data(), residual_.data());
     residual_ = b - residual_;
     return residual_.norm();
   }
@@ -83,8 +107,8 @@ class RightPreconditionedGmres {
   /// exact arithmetic) is <= `target` (absolute). It starts from the residual of x kept by the last
   /// residualNorm(A, b, x) call, which the caller makes before every cycle (to test the true
   /// residual). `precondition(v, z)` sets z = M^-1 v. Returns the iterations done (0: none needed).
-  template <class Precondition>
-  int cycle(const SparseMatrix& A, Vector& x, double target, int maxIterations, Precondition&& precondition) {
+  template <class Matrix, class Precondition>
+  int cycle(const Matrix& A, Vector& x, double target, int maxIterations, Precondition&& precondition) {
     const double beta = residual_.norm();
     if (!(beta > target) || !std::isfinite(beta)) return 0;
     basis_.col(0) = residual_ / beta;
@@ -95,7 +119,7 @@ class RightPreconditionedGmres {
     while (j < limit) {
       precondition(basis_.col(j), directions_.col(j));
       auto w = basis_.col(j + 1);
-      w.noalias() = A * directions_.col(j);
+      multiply(A, directions_.col(j).data(), w.data());
       for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
         hessenberg_(i, j) = basis_.col(i).dot(w);
         w -= hessenberg_(i, j) * basis_.col(i);
@@ -195,19 +219,34 @@ class DirectSolver final : public LinearSolver {
 
   void compute(const SparseMatrix& A) override {
     matrix_ = nullptr;
+    assembled_ = nullptr;
     requireSquare(A, name_);
     const SparseMatrix& M = compressedView(A, storage_);
-    if (mayKeepFactorisation(M)) {
-      ++age_;
-      luIsCurrent_ = false;
+    if (mayKeepFactorisation(M.rows())) {
+      keepFactorisation();
       matrix_ = &M;
       return;
     }
     factorise(M);
   }
 
+  /// As compute(A.csc()), but a step that keeps the LU runs GMRES on A's rows in place: the
+  /// column-major form is built only when a factorisation needs it.
+  void computeAssembled(const AssembledMatrix& A) override {
+    if (!mayKeepFactorisation(A.rows())) {
+      compute(A.csc());
+      return;
+    }
+    matrix_ = nullptr;
+    keepFactorisation();
+    assembled_ = &A;
+  }
+
   SolveStats solve(const Vector& b, Vector& x) override {
-    requireComputed(matrix_, b, name_);
+    if (assembled_ != nullptr)
+      requireComputed(true, assembled_->rows(), b, name_);
+    else
+      requireComputed(matrix_, b, name_);
     SolveStats stats = luIsCurrent_ ? directSolve(b, x) : laggedSolve(b, x);
     stats.factorisations = factorisationCount_;
     return stats;
@@ -221,9 +260,20 @@ class DirectSolver final : public LinearSolver {
   }
 
  private:
-  bool mayKeepFactorisation(const SparseMatrix& M) const {
-    return reuseFactorisation_ > 0 && haveFactorisation_ && M.rows() == factorisedRows_ &&
+  bool mayKeepFactorisation(Eigen::Index rows) const {
+    return reuseFactorisation_ > 0 && haveFactorisation_ && rows == factorisedRows_ &&
            age_ < reuseFactorisation_ && !refactoriseNext_;
+  }
+
+  void keepFactorisation() {
+    ++age_;
+    luIsCurrent_ = false;
+  }
+
+  /// The current matrix column-major (built from the assembled rows on first need).
+  const SparseMatrix& currentMatrix() {
+    if (matrix_ == nullptr) matrix_ = &compressedView(assembled_->csc(), storage_);
+    return *matrix_;
   }
 
   /// Analyses M if its pattern is new, factorises it, and makes it the current matrix.
@@ -267,17 +317,22 @@ class DirectSolver final : public LinearSolver {
   /// GMRES on the current matrix preconditioned with the kept LU, warm-started from x; on failure
   /// the current matrix is factorised and solved directly.
   SolveStats laggedSolve(const Vector& b, Vector& x) {
-    const SparseMatrix& A = *matrix_;
+    if (assembled_ != nullptr && matrix_ == nullptr) return laggedSolve(assembled_->csr(), b, x);
+    return laggedSolve(*matrix_, b, x);
+  }
+
+  template <class Matrix>
+  SolveStats laggedSolve(const Matrix& A, const Vector& b, Vector& x) {
     if (x.size() != b.size() || !x.allFinite()) x = Vector::Zero(b.size());
-    gmres_.resize(A.rows(), laggedIterationLimit_);
+    gmres_.resize(rowsOf(A), laggedIterationLimit_);
     const double bNorm = b.norm();
     const double scale = bNorm > 0.0 ? bNorm : 1.0;  // relativeResidual(): absolute when b = 0
     SolveStats stats;
     {
-      const SingleThreadedScope serialBlas;
       stats.relativeResidual = gmres_.residualNorm(A, b, x) / scale;
       bool luFailed = false;
       auto precondition = [&](const auto& v, auto z) {  // columns of the GMRES work arrays
+        const SingleThreadedScope serialBlas;
         if (!lu_.precondition(v.data(), z.data())) luFailed = true;
       };
       while (stats.relativeResidual > tolerance_ && stats.iterations < laggedIterationLimit_ && !luFailed) {
@@ -295,7 +350,7 @@ class DirectSolver final : public LinearSolver {
     }
     // Not converged: the kept LU no longer fits this matrix (or the matrix is singular).
     const int gmresIterations = stats.iterations;
-    factorise(A);
+    factorise(currentMatrix());
     stats = directSolve(b, x);
     stats.iterations += gmresIterations;
     return stats;
@@ -315,7 +370,10 @@ class DirectSolver final : public LinearSolver {
   LuBackend lu_;
   SparsityPattern pattern_;  ///< of the last analysed matrix (that of the LU, not of matrix_)
   SparseMatrix storage_;
-  const SparseMatrix* matrix_ = nullptr;  ///< the matrix of the last compute()
+  const SparseMatrix* matrix_ = nullptr;  ///< the matrix of the last compute(), column-major
+  /// The assembled matrix of the last computeAssembled() that kept the LU (matrix_ then null until
+  /// a fallback factorisation needs the column-major form)
+  const AssembledMatrix* assembled_ = nullptr;
 
   const int reuseFactorisation_;    ///< compute() calls an LU may serve after its own (0: none)
   const int reuseIterations_;       ///< more GMRES iterations than this: refactorise next compute()

@@ -744,6 +744,54 @@ TEST_P(EveryBackend, AssembledMatrixSolvesLikeTheColumnMajorOne) {
   }
 }
 
+// A kept LU serving assembled matrices: GMRES multiplies with the compressed rows in place (their
+// entries in written order, the diagonal first, not in column order), so it must reach the same
+// answers as the column-major path (to 1e-8 of a fresh LU, the reuse tests' bound) with one
+// factorisation for the drifting sequence; then an abrupt change, where the fallback factorisation
+// needs the column-major form built from those rows, and a singular matrix reported as without reuse.
+TEST_P(DirectBackend, AKeptFactorisationServesAssembledMatricesThroughTheirRows) {
+  const SparseMatrix A = convectionDiffusion();
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 10, 8));
+  AssembledMatrix M;
+  Vector x;
+  for (int k = 0; k <= 6; ++k) {
+    const SparseMatrix drifted = perturbed(A, 1e-4 * k, 31u + static_cast<unsigned>(k));
+    assembleRows(drifted, M);
+    solver->compute(M);
+    const Vector b = drifted * exactSolution(drifted.rows(), 0.1 * k);
+    const SolveStats stats = solver->solve(b, x);
+    EXPECT_TRUE(stats.converged);
+    // The solver's residual sums the rows in written order, this one in column order: they agree to
+    // 1e-3 relative or, near round-off, to 1e-16 of |b| (a few eps over rows of 5 entries).
+    EXPECT_NEAR(stats.relativeResidual, (drifted * x - b).norm() / b.norm(), 1e-3 * stats.relativeResidual + 1e-16);
+    EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), drifted, b)), 1e-8) << "matrix " << k;
+    if (k > 0) EXPECT_GE(stats.iterations, 1) << "a kept LU must iterate on a changed matrix";
+  }
+  EXPECT_EQ(solver->factorisationCount(), 1);
+
+  SparseMatrix abrupt = A;
+  abrupt.diagonal() *= 10.0;
+  assembleRows(abrupt, M);
+  solver->compute(M);
+  const Vector b = abrupt * exactSolution(abrupt.rows(), 1.0);
+  solver->solve(b, x);
+  EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), abrupt, b)), 1e-8);
+
+  SparseMatrix zeroRow = A;
+  zeroRow.prune([](Eigen::Index row, Eigen::Index, double) { return row != 37; });
+  auto kept = makeLinearSolver(reuseConfig(GetParam(), 10));
+  kept->compute(A);
+  kept->solve(Vector::Ones(A.rows()), x);
+  assembleRows(zeroRow, M);
+  try {
+    kept->compute(M);
+    kept->solve(Vector::Ones(A.rows()), x);
+    FAIL() << kept->name() << " returned a solution of a singular system";
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("pressure matrix is singular"), std::string::npos) << error.what();
+  }
+}
+
 // ---- BoomerAMG with either Krylov method ----
 
 LinearSolverConfig amgConfig(AmgKrylov krylov) {
