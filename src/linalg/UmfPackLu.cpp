@@ -92,6 +92,42 @@ bool splitOffDiagonal(std::vector<int>& start, std::vector<int>& indices, const 
   return true;
 }
 
+/// The strictly upper U by columns (start, rows, values) as the same entries by rows, into
+/// rowStart / columns / rowValues (a counting sort; within a row the columns ascend).
+void columnsToRows(const std::vector<int>& start, const std::vector<int>& rows, const std::vector<float>& values,
+                   std::vector<int>& rowStart, std::vector<int>& columns, std::vector<float>& rowValues) {
+  const std::size_t n = start.size() - 1;
+  rowStart.assign(n + 1, 0);
+  for (const int r : rows) ++rowStart[static_cast<std::size_t>(r) + 1];
+  for (std::size_t k = 0; k < n; ++k) rowStart[k + 1] += rowStart[k];
+  columns.resize(rows.size());
+  rowValues.resize(rows.size());
+  std::vector<int> next(rowStart.begin(), rowStart.end() - 1);
+  for (std::size_t c = 0; c < n; ++c)
+    for (int p = start[c]; p < start[c + 1]; ++p) {
+      const auto slot = static_cast<std::size_t>(next[static_cast<std::size_t>(rows[static_cast<std::size_t>(p)])]++);
+      columns[slot] = static_cast<int>(c);
+      rowValues[slot] = values[static_cast<std::size_t>(p)];
+    }
+}
+
+/// sum_p values[p] x[indices[p]] over [begin, end), in four interleaved partial sums: the sweeps'
+/// rows are long (about 45 entries in the 16,841-particle benchmark), and one running sum would
+/// wait on every addition. The order of the additions is not that of a plain loop (the sweeps are
+/// a preconditioner held in single precision: their rounding is far above this one's).
+double sparseDot(const float* values, const int* indices, int begin, int end, const double* x) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int p = begin;
+  for (; p + 3 < end; p += 4) {
+    s0 += double(values[p]) * x[indices[p]];
+    s1 += double(values[p + 1]) * x[indices[p + 1]];
+    s2 += double(values[p + 2]) * x[indices[p + 2]];
+    s3 += double(values[p + 3]) * x[indices[p + 3]];
+  }
+  for (; p < end; ++p) s0 += double(values[p]) * x[indices[p]];
+  return (s0 + s1) + (s2 + s3);
+}
+
 }  // namespace
 
 void UmfPackLu::copyFactors() {
@@ -103,8 +139,9 @@ void UmfPackLu::copyFactors() {
   const auto n = static_cast<std::size_t>(n_);
   lRowStart_.resize(n + 1);
   lColumns_.resize(static_cast<std::size_t>(lEntries));
-  uColumnStart_.resize(n + 1);
-  uRows_.resize(static_cast<std::size_t>(uEntries));
+  // U comes by columns; it is kept by rows only (the columns are staging, freed on return).
+  std::vector<int> uColumnStart(n + 1), uRows(static_cast<std::size_t>(uEntries));
+  std::vector<float> uOffDiagonal;
   rowPivots_.resize(n);
   columnPivots_.resize(n);
   uDiagonal_.resize(n);
@@ -120,11 +157,12 @@ void UmfPackLu::copyFactors() {
   // umfpack_get_numeric.h: the last entry of each row of L is its unit diagonal, the last entry of
   // each column of U its diagonal (nonzero: a singular matrix fails factorise()).
   copied = copied && splitOffDiagonal(lRowStart_, lColumns_, staging, lOffDiagonal_);
-  copied = copied && umfpack_di_get_numeric(nullptr, nullptr, nullptr, uColumnStart_.data(), uRows_.data(),
+  copied = copied && umfpack_di_get_numeric(nullptr, nullptr, nullptr, uColumnStart.data(), uRows.data(),
                                             staging.data(), nullptr, nullptr, nullptr, nullptr, nullptr,
                                             numeric_) == UMFPACK_OK;
-  copied = copied && splitOffDiagonal(uColumnStart_, uRows_, staging, uOffDiagonal_);
+  copied = copied && splitOffDiagonal(uColumnStart, uRows, staging, uOffDiagonal);
   if (!copied) throw NumericalError("UMFPACK: the factors cannot be read back (umfpack_di_get_numeric)");
+  columnsToRows(uColumnStart, uRows, uOffDiagonal, uRowStart_, uColumns_, uRowOffDiagonal_);
   for (std::size_t k = 0; k < n; ++k) {
     const double scale = rowScale[static_cast<std::size_t>(rowPivots_[k])];
     pivotRowScale_[k] = reciprocal != 0 ? scale : 1.0 / scale;
@@ -135,16 +173,12 @@ void UmfPackLu::copyFactors() {
 void UmfPackLu::approximateSolve(const double* b, double* x) {
   if (!factorsCopied_) copyFactors();
   double* y = workspace_.data();
-  for (int k = 0; k < n_; ++k) {  // L y = P R^-1 b, L by rows
-    double sum = pivotRowScale_[k] * b[rowPivots_[k]];
-    for (int p = lRowStart_[k]; p < lRowStart_[k + 1]; ++p) sum -= double(lOffDiagonal_[p]) * y[lColumns_[p]];
-    y[k] = sum;
-  }
-  for (int k = n_ - 1; k >= 0; --k) {  // U z = y in place, U by columns
-    const double zk = y[k] / uDiagonal_[k];
-    y[k] = zk;
-    for (int p = uColumnStart_[k]; p < uColumnStart_[k + 1]; ++p) y[uRows_[p]] -= double(uOffDiagonal_[p]) * zk;
-  }
+  for (int k = 0; k < n_; ++k)  // L y = P R^-1 b, L by rows
+    y[k] = pivotRowScale_[k] * b[rowPivots_[k]] -
+           sparseDot(lOffDiagonal_.data(), lColumns_.data(), lRowStart_[k], lRowStart_[k + 1], y);
+  for (int k = n_ - 1; k >= 0; --k)  // U z = y in place, U by rows (reads only: no store to wait on)
+    y[k] = (y[k] - sparseDot(uRowOffDiagonal_.data(), uColumns_.data(), uRowStart_[k], uRowStart_[k + 1], y)) /
+           uDiagonal_[k];
   for (int k = 0; k < n_; ++k) x[columnPivots_[k]] = y[k];
 }
 

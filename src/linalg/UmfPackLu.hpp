@@ -6,9 +6,10 @@
 // UMFPACK factorises P (R^-1 A) Q = L U: R the row scaling (sums of |a_ij| by default), P and Q row
 // and column permutations, L unit lower and U upper triangular. Its own solve walks the packed
 // frontal storage of the factors; a preconditioner applied several times per step (GMRES with a
-// kept LU, DirectSolvers.cpp) is served faster by plain triangular sweeps over a copy of L (rows)
-// and U (columns) taken once per factorisation (umfpack_di_get_numeric):
-//   t = P R^-1 b,  L y = t (forward, by rows),  U z = y (backward, by columns),  x = Q z.
+// kept LU, DirectSolvers.cpp) is served faster by plain triangular sweeps over a copy of L and U,
+// both by rows, taken once per factorisation (umfpack_di_get_numeric gives U by columns; it is
+// transposed once):
+//   t = P R^-1 b,  L y = t (forward),  U z = y (backward),  x = Q z.
 // The copy keeps the off-diagonal entries in single precision (8 bytes per entry of L and U with
 // their indices, against UMFPACK's 12) next to UMFPACK's own factors; it is taken on the first
 // approximateSolve() after a factorisation, so a solver that factorises for every solve never pays it. Iterative refinement is off (Control[UMFPACK_IRSTEP] = 0): the callers check
@@ -58,8 +59,8 @@ class UmfPackLu {
   bool factorsCopied_ = false;
   std::vector<int> lRowStart_, lColumns_;  ///< strictly lower L by rows (its diagonal is 1)
   std::vector<float> lOffDiagonal_;
-  std::vector<int> uColumnStart_, uRows_;  ///< strictly upper U by columns
-  std::vector<float> uOffDiagonal_;
+  std::vector<int> uRowStart_, uColumns_;  ///< strictly upper U by rows
+  std::vector<float> uRowOffDiagonal_;
   std::vector<double> uDiagonal_;
   std::vector<int> rowPivots_, columnPivots_;  ///< P[k], Q[k]: original row / column of pivot k
   std::vector<double> pivotRowScale_;          ///< the factor of b[P[k]] in t[k] (R^-1)
