@@ -9,7 +9,9 @@
 // 3x3 routine, the quadratic one by Eigen's 6x6 LDLT); a fit is rejected when its smallest pivot is
 // not above conditionLimit times its largest.
 // Several evaluation points near one centre (a particle and its Rankine circle) share one gathering
-// of the candidates (MlsCandidates): their offsets from the centre are computed once.
+// of the candidates (MlsCandidates): their offsets from the centre are computed once, and the K
+// circle points' linear fits can be computed together across SIMD lanes (fitLinearAt, MlsPointFits),
+// with the same results bit for bit.
 #include <cstdint>
 #include <vector>
 
