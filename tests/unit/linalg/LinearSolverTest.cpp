@@ -765,7 +765,9 @@ TEST_P(DirectBackend, AKeptFactorisationServesAssembledMatricesThroughTheirRows)
     // 1e-3 relative or, near round-off, to 1e-16 of |b| (a few eps over rows of 5 entries).
     EXPECT_NEAR(stats.relativeResidual, (drifted * x - b).norm() / b.norm(), 1e-3 * stats.relativeResidual + 1e-16);
     EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), drifted, b)), 1e-8) << "matrix " << k;
-    if (k > 0) EXPECT_GE(stats.iterations, 1) << "a kept LU must iterate on a changed matrix";
+    if (k > 0) {
+      EXPECT_GE(stats.iterations, 1) << "a kept LU must iterate on a changed matrix";
+    }
   }
   EXPECT_EQ(solver->factorisationCount(), 1);
 
