@@ -217,8 +217,73 @@ bool MlsShapeFunctions::fitLinear(double rw, bool gradients, MlsResult& out) con
   return true;
 }
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) bool MlsShapeFunctions::fitLinearAt(const MlsCandidates& candidates, const Vec2* offsets,
-                                    std::size_t points, double rw, MlsPointFits& out) const {
+namespace {
+
+/// Lane p of the P-point fits: the scaled offsets, weights and the 6 moment sums of every candidate
+/// (the same operations as evaluate() and fitLinear(), weight 0 outside the support).
+inline __attribute__((always_inline)) void accumulateCircleMoments(const MlsCandidates& candidates, double rw,
+                                                                    MlsPointFits& out) {
+  const std::size_t P = out.points;
+  const double invRw = 1.0 / rw;
+  const double* const offX = out.offsetX.data();
+  const double* const offZ = out.offsetZ.data();
+  double* const inSupport = out.inSupport.data();
+  double* const m0 = out.moment.data();
+  double* const m1 = m0 + P;
+  double* const m2 = m1 + P;
+  double* const m3 = m2 + P;
+  double* const m4 = m3 + P;
+  double* const m5 = m4 + P;
+  for (std::size_t j = 0; j < out.count; ++j) {
+    const double ox = candidates.offsetX[j], oz = candidates.offsetZ[j];
+    double* const qxj = out.qx.data() + j * P;
+    double* const qzj = out.qz.data() + j * P;
+    double* const wj = out.weight.data() + j * P;
+#pragma omp simd
+    for (std::size_t p = 0; p < P; ++p) {
+      const double qx = (ox - offX[p]) * invRw;
+      const double qz = (oz - offZ[p]) * invRw;
+      const double s2 = qx * qx + qz * qz;
+      const double polynomial = quarticSplinePolynomial(std::sqrt(s2));  // computed everywhere, kept inside
+      const double w = s2 < 1.0 ? polynomial : 0.0;
+      qxj[p] = qx;
+      qzj[p] = qz;
+      wj[p] = w;
+      inSupport[p] += s2 < 1.0 ? 1.0 : 0.0;
+      const double wx = w * qx, wz = w * qz;
+      m0[p] += w;
+      m1[p] += wx;
+      m2[p] += wx * qx;
+      m3[p] += wz;
+      m4[p] += wz * qx;
+      m5[p] += wz * qz;
+    }
+  }
+}
+
+/// phi[j P + p] = w (c0 + qx c1 + qz c2) with lane p's column of the inverse moment matrix.
+inline __attribute__((always_inline)) void circleShapeFunctions(MlsPointFits& out) {
+  const std::size_t P = out.points;
+  for (std::size_t j = 0; j < out.count; ++j) {
+    const double* const qxj = out.qx.data() + j * P;
+    const double* const qzj = out.qz.data() + j * P;
+    const double* const wj = out.weight.data() + j * P;
+    double* const phij = out.phi.data() + j * P;
+    for (std::size_t p = 0; p < P; ++p) phij[p] = wj[p] * (out.c0[p] + qxj[p] * out.c1[p] + qzj[p] * out.c2[p]);
+  }
+}
+
+}  // namespace
+
+// x86-64 builds carry AVX-512, AVX2 and baseline versions of the lane loops, picked at run time.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define MLPGR_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define MLPGR_SIMD_CLONES
+#endif
+
+MLPGR_SIMD_CLONES bool MlsShapeFunctions::fitLinearAt(const MlsCandidates& candidates, const Vec2* offsets,
+                                                      std::size_t points, double rw, MlsPointFits& out) const {
   if (basis_ != MlsBasis::Linear) return false;
   const std::size_t P = points, m = candidates.count;
   out.points = P;
@@ -232,58 +297,18 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool MlsShapeFuncti
   }
   std::fill_n(out.inSupport.begin(), P, 0.0);
   std::fill_n(out.moment.begin(), 6 * P, 0.0);
-  const double invRw = 1.0 / rw;
-  const double* const offX = out.offsetX.data();
-  const double* const offZ = out.offsetZ.data();
-  double* const inSupport = out.inSupport.data();
-  double* const m0 = out.moment.data();
-  double* const m1 = m0 + P;
-  double* const m2 = m1 + P;
-  double* const m3 = m2 + P;
-  double* const m4 = m3 + P;
-  double* const m5 = m4 + P;
-  for (std::size_t j = 0; j < m; ++j) {
-    const double ox = candidates.offsetX[j], oz = candidates.offsetZ[j];
-    double* const qxj = out.qx.data() + j * P;
-    double* const qzj = out.qz.data() + j * P;
-    double* const wj = out.weight.data() + j * P;
-#pragma omp simd
-    for (std::size_t p = 0; p < P; ++p) {  // the same operations as evaluate() and fitLinear()
-      const double qx = (ox - offX[p]) * invRw;
-      const double qz = (oz - offZ[p]) * invRw;
-      const double s2 = qx * qx + qz * qz;
-      const double inside = s2 < 1.0 ? 1.0 : 0.0;
-      const double polynomial = quarticSplinePolynomial(std::sqrt(s2));  // computed everywhere, kept inside
-      const double w = s2 < 1.0 ? polynomial : 0.0;
-      qxj[p] = qx;
-      qzj[p] = qz;
-      wj[p] = w;
-      inSupport[p] += inside;
-      const double wx = w * qx, wz = w * qz;
-      m0[p] += w;
-      m1[p] += wx;
-      m2[p] += wx * qx;
-      m3[p] += wz;
-      m4[p] += wz * qx;
-      m5[p] += wz * qz;
-    }
-  }
+  accumulateCircleMoments(candidates, rw, out);
   for (std::size_t p = 0; p < P; ++p) {
     if (out.inSupport[p] < 3.0) return false;
-    const Ldlt3 ldlt({m0[p], m1[p], m2[p], m3[p], m4[p], m5[p]});
+    const double* const mp = out.moment.data() + p;
+    const Ldlt3 ldlt({mp[0], mp[P], mp[2 * P], mp[3 * P], mp[4 * P], mp[5 * P]});
     if (!ldlt.wellConditioned(rcondLimit_)) return false;
     const std::array<double, 3> c = ldlt.inverseColumn(0);
     out.c0[p] = c[0];
     out.c1[p] = c[1];
     out.c2[p] = c[2];
   }
-  for (std::size_t j = 0; j < m; ++j) {
-    const double* const qxj = out.qx.data() + j * P;
-    const double* const qzj = out.qz.data() + j * P;
-    const double* const wj = out.weight.data() + j * P;
-    double* const phij = out.phi.data() + j * P;
-    for (std::size_t p = 0; p < P; ++p) phij[p] = wj[p] * (out.c0[p] + qxj[p] * out.c1[p] + qzj[p] * out.c2[p]);
-  }
+  circleShapeFunctions(out);
   return true;
 }
 
