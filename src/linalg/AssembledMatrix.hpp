@@ -25,6 +25,11 @@ struct CsrView {
   const int* columns = nullptr;
   const double* values = nullptr;
   int nonZeros() const { return rows == 0 ? 0 : rowStart[rows]; }
+  /// start + sum_k A(r, k) x_k, the entries added in stored order.
+  double rowProduct(int r, const double* x, double start = 0.0) const {
+    for (int k = rowStart[r]; k < rowStart[r + 1]; ++k) start += values[k] * x[columns[k]];
+    return start;
+  }
 };
 
 class AssembledMatrix {

@@ -28,8 +28,8 @@
 // solves directly, so the result is never worse than the direct solver's, and a singular matrix is
 // reported exactly as without reuse. On a step that keeps the LU of an assembled matrix
 // (computeAssembled), GMRES multiplies with its compressed rows in place, in parallel: the
-// column-major copy is built only for a factorisation. factorisationCount() counts every numeric factorisation. With
-// a fresh LU, solve() is the plain direct solve. The result of a GMRES solve differs from the direct
+// column-major copy is built only for a factorisation. factorisationCount() counts every numeric
+// factorisation. With a fresh LU, solve() is the plain direct solve. The result of a GMRES solve differs from the direct
 // one by about cond(A) * tolerance (relative). Note: UMFPACK's solve with refinement off, and KLU's,
 // use only their own factors, not the arrays of the matrix they factorised, which may be gone.
 #include <Eigen/KLUSupport>
@@ -64,11 +64,7 @@ void multiply(const SparseMatrix& A, const double* x, double* y) {
 void multiply(const CsrView& A, const double* x, double* y) {
   constexpr int kRowsPerThreadAtLeast = 4096;  // below that a parallel region costs more than it saves
 #pragma omp parallel for schedule(static) if (A.rows >= 2 * kRowsPerThreadAtLeast)
-  for (int r = 0; r < A.rows; ++r) {
-    double sum = 0.0;
-    for (int k = A.rowStart[r]; k < A.rowStart[r + 1]; ++k) sum += A.values[k] * x[A.columns[k]];
-    y[r] = sum;
-  }
+  for (int r = 0; r < A.rows; ++r) y[r] = A.rowProduct(r, x);
 }
 
 Eigen::Index rowsOf(const SparseMatrix& A) { return A.rows(); }

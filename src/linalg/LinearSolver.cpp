@@ -132,8 +132,7 @@ double relativeResidual(const SparseMatrix& A, const Vector& x, const Vector& b)
 double relativeResidual(const CsrView& A, const Vector& x, const Vector& b) {
   double squared = 0.0;
   for (int row = 0; row < A.rows; ++row) {
-    double r = -b[row];
-    for (int k = A.rowStart[row]; k < A.rowStart[row + 1]; ++k) r += A.values[k] * x[A.columns[k]];
+    const double r = A.rowProduct(row, x.data(), -b[row]);
     squared += r * r;
   }
   return relativeTo(std::sqrt(squared), b);

@@ -87,8 +87,9 @@ class MlsShapeFunctions {
 
   /// Linear-basis shape functions at the `points` points candidates.centre + offsets[p] [m] (no
   /// gradients): equal to evaluate() at each of them. False, leaving `out` unusable, with the
-  /// quadratic basis or when a point's fit would not be the linear one (fewer than 3 candidates in support or a near-singular
-  /// moment matrix): the caller then evaluates the points one by one, with evaluate()'s fallbacks.
+  /// quadratic basis or when a point's fit would not be the linear one (fewer than 3 candidates in
+  /// support or a near-singular moment matrix): the caller then evaluates the points one by one,
+  /// with evaluate()'s fallbacks.
   bool fitLinearAt(const MlsCandidates& candidates, const Vec2* offsets, std::size_t points, double rw,
                    MlsPointFits& out) const;
 
