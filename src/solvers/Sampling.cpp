@@ -28,6 +28,7 @@ struct Top {
 /// window, `nearby` within the window plus the attachment radius (where their neighbours can be).
 struct GaugeParticles {
   std::vector<std::size_t> left, right, nearby;
+  std::vector<std::size_t> leftSurface, rightSurface;  ///< flagged FreeSurface, within twice the window
 };
 
 /// True when particle i has at least two other fluid particles of `nearby` within `radius`: a jet or
@@ -44,14 +45,29 @@ bool attachedToWater(const ParticleSet& set, std::size_t i, const std::vector<st
 }
 
 /// The highest particle of `side` that is attached to the water (drops thrown above the gauge do
-/// not count); none when the side is empty.
+/// not count) and passes `accept`; none when there is no such particle.
+template <class Accept>
 Top topOf(const ParticleSet& set, std::vector<std::size_t>& side, const std::vector<std::size_t>& nearby,
-          double radius) {
+          double radius, Accept&& accept) {
   std::sort(side.begin(), side.end(),
             [&](std::size_t a, std::size_t b) { return set.position[a].y() > set.position[b].y(); });
   for (std::size_t i : side)
-    if (attachedToWater(set, i, nearby, radius)) return {set.position[i].x(), set.position[i].y(), true};
+    if (accept(i) && attachedToWater(set, i, nearby, radius))
+      return {set.position[i].x(), set.position[i].y(), true};
   return {};
+}
+
+/// The top of one side of a gauge (surfaceElevation()): with SurfaceFirst the highest attached
+/// FreeSurface particle of the window, else of the doubled window, else the topmost fluid particle.
+Top sideTop(const ParticleSet& set, std::vector<std::size_t>& side, std::vector<std::size_t>& wideSurface,
+            const std::vector<std::size_t>& nearby, double radius, SideTops tops) {
+  const auto any = [](std::size_t) { return true; };
+  if (tops == SideTops::SurfaceFirst) {
+    const auto flagged = [&](std::size_t i) { return set.kind[i] == Kind::FreeSurface; };
+    if (const Top inWindow = topOf(set, side, nearby, radius, flagged); inWindow.found) return inWindow;
+    if (const Top wide = topOf(set, wideSurface, nearby, radius, any); wide.found) return wide;
+  }
+  return topOf(set, side, nearby, radius, any);
 }
 }  // namespace
 
@@ -69,7 +85,7 @@ double interpolated(const Top& left, const Top& right, double x, double halfWidt
 }  // namespace
 
 std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<double>& xs,
-                                      double halfWidth) {
+                                      double halfWidth, SideTops tops) {
   std::vector<std::size_t> order(xs.size());
   for (std::size_t g = 0; g < xs.size(); ++g) order[g] = g;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
@@ -79,7 +95,8 @@ std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<
   const double window = halfWidth * (1.0 - 1e-9);  // a column exactly halfWidth away stays out
   // Neighbours are looked for within 1.5 spacings (the default half-width is one spacing).
   const double attachRadius = 1.5 * halfWidth / gaugeHalfWidthFactor;
-  const double reach = window + attachRadius;
+  const double surfaceWindow = tops == SideTops::SurfaceFirst ? 2.0 * window : 0.0;
+  const double reach = std::max(window, surfaceWindow) + attachRadius;
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!particles::isFluid(set.kind[i])) continue;
     const Vec2& r = set.position[i];
@@ -91,19 +108,22 @@ std::vector<double> surfaceElevations(const ParticleSet& set, const std::vector<
       if (!(distance < reach)) continue;
       gauges[g].nearby.push_back(i);
       if (distance < window) (r.x() <= xs[g] ? gauges[g].left : gauges[g].right).push_back(i);
+      if (distance < surfaceWindow && set.kind[i] == Kind::FreeSurface)
+        (r.x() <= xs[g] ? gauges[g].leftSurface : gauges[g].rightSurface).push_back(i);
     }
   }
   std::vector<double> heights(xs.size());
   for (std::size_t g = 0; g < xs.size(); ++g) {
     GaugeParticles& p = gauges[g];
-    heights[g] = interpolated(topOf(set, p.left, p.nearby, attachRadius),
-                              topOf(set, p.right, p.nearby, attachRadius), xs[g], halfWidth);
+    heights[g] = interpolated(sideTop(set, p.left, p.leftSurface, p.nearby, attachRadius, tops),
+                              sideTop(set, p.right, p.rightSurface, p.nearby, attachRadius, tops), xs[g],
+                              halfWidth);
   }
   return heights;
 }
 
-double surfaceElevation(const ParticleSet& set, double x, double halfWidth) {
-  return surfaceElevations(set, {x}, halfWidth).front();
+double surfaceElevation(const ParticleSet& set, double x, double halfWidth, SideTops tops) {
+  return surfaceElevations(set, {x}, halfWidth, tops).front();
 }
 
 ProbeSampler::ProbeSampler(const ParticleSet& set, double radius) : set_(set), radius_(radius) {

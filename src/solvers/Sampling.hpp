@@ -34,10 +34,19 @@ inline constexpr double probeRadiusFactor = 2.1;
 /// water level below it (a tongue has fluid along it). A detached drop or pair of drops above the
 /// water (a particle with fewer than two other fluid particles within 1.5 spacings) does not count:
 /// a drop thrown over a gauge made one-sample spikes of +1.4 m on a 0.3 m solitary wave.
-double surfaceElevation(const particles::ParticleSet& set, double x, double halfWidth);
+///
+/// With `SideTops::SurfaceFirst` (the waveGauges function object) a side's top is its highest
+/// attached particle flagged FreeSurface, looked for within the window and then within twice its
+/// half width; only a side with no flagged particle there falls back to its topmost fluid particle.
+/// On a disordered surface whose particles are further apart than the window (1.17 dx at the
+/// initialElevationElasticPlate gauge), one side held no surface particle and an interior one a
+/// spacing below was interpolated with the other side's top: dips of up to 0.03 m lasting 0.25 s.
+enum class SideTops { TopmostFluid, SurfaceFirst };
+double surfaceElevation(const particles::ParticleSet& set, double x, double halfWidth,
+                        SideTops tops = SideTops::TopmostFluid);
 /// surfaceElevation() at every x of `xs` in one pass over the particles (O(N log G)).
 std::vector<double> surfaceElevations(const particles::ParticleSet& set, const std::vector<double>& xs,
-                                      double halfWidth);
+                                      double halfWidth, SideTops tops = SideTops::TopmostFluid);
 
 /// Pressure [Pa] and velocity [m/s] interpolated at a point; `neighbours` is the number of
 /// particles in the support (0: no particle within the radius, p and U are NaN).

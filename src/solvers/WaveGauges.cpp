@@ -28,8 +28,8 @@ std::vector<std::string> header(const std::string& name, const std::vector<doubl
                                 double halfWidth) {
   std::vector<std::string> lines{
       "waveGauges '" + name + "': free-surface elevation z [m] at vertical gauge lines",
-      "z: linear in x between the topmost fluid particles left and right of the line within halfWidth; "
-      "nan: no fluid",
+      "z: linear in x between the topmost free-surface particles left and right of the line within "
+      "halfWidth (2 halfWidth if none; the topmost fluid particle if none is flagged); nan: no fluid",
       "halfWidth " + formatNumber(halfWidth) + " m"};
   std::string columns = "Time[s]";
   for (std::size_t g = 0; g < positions.size(); ++g) {
@@ -64,7 +64,7 @@ WaveGauges::WaveGauges(std::string name, io::DictReader& reader, const FunctionO
 
 std::vector<std::vector<double>> WaveGauges::sample(const particles::ParticleSet& set, double dx) const {
   const double w = halfWidth_ > 0.0 ? halfWidth_ : gaugeHalfWidthFactor * dx;
-  return {surfaceElevations(set, positions_, w)};
+  return {surfaceElevations(set, positions_, w, SideTops::SurfaceFirst)};
 }
 
 FunctionObjectType waveGaugesType() {

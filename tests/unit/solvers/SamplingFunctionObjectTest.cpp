@@ -178,8 +178,8 @@ TEST(SamplingFunctionObjects, TankValuesInTheFiles) {
   EXPECT_EQ(
       readText(dir / "postProcessing/g/0/surfaceElevation.dat"),
       "# waveGauges 'g': free-surface elevation z [m] at vertical gauge lines\n"
-      "# z: linear in x between the topmost fluid particles left and right of the line within halfWidth; "
-      "nan: no fluid\n"
+      "# z: linear in x between the topmost free-surface particles left and right of the line within "
+      "halfWidth (2 halfWidth if none; the topmost fluid particle if none is flagged); nan: no fluid\n"
       "# halfWidth 0.05 m\n"
       "# gauge 0  x = 0.5 m\n"
       "# Time[s]  gauge0[m]\n"

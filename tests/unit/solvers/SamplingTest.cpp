@@ -1,6 +1,7 @@
 // The pure sampling functions (solvers/Sampling.hpp) against analytic particle fields.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -117,6 +118,34 @@ TEST(SurfaceElevation, DetachedDropsAboveTheWaterDoNotCount) {
   // A third particle next to the pair makes it a small body of water: it counts.
   set.add(Vec2(1.0 + 0.15 * dx, 1.2 + 0.8 * dx), Kind::FreeSurface);
   EXPECT_NEAR(surfaceElevation(set, 1.0, dx), 1.2 + 0.8 * dx, 0.5 * dx);
+}
+
+TEST(SurfaceElevation, ASideWithoutSurfaceParticlesTakesTheNextSurfaceParticle) {
+  // The initialElevationElasticPlate gauge (x = 0.7 m, dx = halfWidth = 0.033 m) at t = 4.004 s: the
+  // surface row, flagged FreeSurface near z = 1, is stretched to 1.17 dx, so the window's left side
+  // holds only interior particles, the highest one a spacing below the surface. The topmost-fluid
+  // rule interpolates it with the right side's top (0.980 m: the dips of the README's gauge plot);
+  // SurfaceFirst takes the next surface particle to the left, within twice the window, and reads
+  // the surface between the two tops (to their 0.7 mm difference).
+  const double h = 0.033, x = 0.7;
+  particles::ParticleSet set;
+  const std::vector<std::array<double, 2>> surface{
+      {0.5879, 1.0017}, {0.6260, 1.0010}, {0.6641, 1.0003}, {0.7027, 0.9996}, {0.7412, 0.9990}, {0.7800, 0.9985}};
+  const std::vector<std::array<double, 2>> inner{
+      {0.5846, 0.9709}, {0.6201, 0.9709}, {0.6575, 0.9712}, {0.6988, 0.9710}, {0.7462, 0.9712}, {0.7856, 0.9690},
+      {0.6032, 0.9412}, {0.6390, 0.9418}, {0.6741, 0.9427}, {0.7055, 0.9401}, {0.7344, 0.9439}, {0.7679, 0.9410}};
+  for (const auto& r : surface) set.add(Vec2(r[0], r[1]), Kind::FreeSurface);
+  for (const auto& r : inner) set.add(Vec2(r[0], r[1]), Kind::Inner);
+  const double between = 1.0003 + (x - 0.6641) / (0.7027 - 0.6641) * (0.9996 - 1.0003);
+  EXPECT_NEAR(surfaceElevation(set, x, h, SideTops::SurfaceFirst), between, 1e-12);
+  const double dip = surfaceElevation(set, x, h, SideTops::TopmostFluid);
+  EXPECT_NEAR(dip, 0.9710 + (x - 0.6988) / (0.7027 - 0.6988) * (0.9996 - 0.9710), 1e-12);
+  EXPECT_LT(dip, between - 0.015);
+  // Where both sides of the window hold a flagged top both rules agree; with no flags at all too.
+  EXPECT_NEAR(surfaceElevation(set, 0.72, h, SideTops::SurfaceFirst),
+              surfaceElevation(set, 0.72, h, SideTops::TopmostFluid), 1e-12);
+  for (auto& kind : set.kind) kind = Kind::Inner;
+  EXPECT_EQ(surfaceElevation(set, x, h, SideTops::SurfaceFirst), dip);
 }
 
 /// Lattice particles in [0, 1] x [0, 1] jittered by up to 0.3 dx, walls on the sides with the
