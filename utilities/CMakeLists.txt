@@ -7,6 +7,7 @@ add_subdirectory(beamModes)
 # Post-processing scripts (Debian's /usr/bin/python3 with python3-vtk9 and python3-matplotlib).
 install(PROGRAMS plotCase/plotCase.py plotCase/gaugeStats.py DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS plotProbes/plotProbes.py DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS linearHydroelastic/linearHydroelastic.py DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS mlpgrRender/mlpgrRender.py DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS mlpgrStudy/mlpgrStudy.py DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES mlpgrStudy/studyMetrics.py DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,4 +1,4 @@
-# Python utilities (utilities/plotProbes, utilities/mlpgrRender) run by Debian's /usr/bin/python3
+# Python utilities (utilities/plotProbes, utilities/mlpgrRender, utilities/linearHydroelastic) run by Debian's /usr/bin/python3
 # (python3-vtk9, python3-matplotlib, python3-numpy, python3-pil). Each entry runs a selection (-k) of
 # the unittest cases of one script; a backend this machine lacks (VTK with neither an X display nor
 # Xvfb, ffmpeg) is reported as skipped.
@@ -21,3 +21,4 @@ mlpgr_python_test(utilitiesRenderMatplotlibTests testMlpgrRender.py
                   -k matplotlib -k nearest -k unknownField -k missingCase)
 mlpgr_python_test(utilitiesRenderVtkTests testMlpgrRender.py -k vtk)
 mlpgr_python_test(utilitiesRenderMovieTests testMlpgrRender.py -k movie)
+mlpgr_python_test(utilitiesLinearHydroelasticTests testLinearHydroelastic.py)
