@@ -343,12 +343,25 @@ const HypreKrylov& hypreKrylov(AmgKrylov kind) {
 
 /// hypre GMRES(k) or BiCGSTAB with a BoomerAMG preconditioner, on the caller's compressed rows
 /// (AssembledMatrix) or on a row copy of a column-major matrix.
+///
+/// With reuseFactorisation N > 0 a hierarchy serves up to N later compute() calls of matrices of its
+/// size, as the kept LU of the direct solvers does: the hypre matrix that is the hierarchy's finest
+/// level is pointed at the new rows, so the Krylov method and the finest smoother work on the new
+/// matrix, and only the interpolation and the coarse operators are those of the old one. The set-up
+/// (coarsening, interpolation, Galerkin products) is most of a BoomerAMG step on large particle sets
+/// (about 35 % of the breakingWaveElasticPlate step at 86,600 particles, perf). It is rebuilt after N
+/// calls, after a solve needing more than reuseIterations, at once when a solve fails within
+/// max(2 reuseIterations, 10) iterations (the solve then starts again from the caller's guess), and
+/// for a matrix of another size.
 class BoomerAmgSolver final : public LinearSolver {
  public:
   // MPI and hypre start with the first compute(): a dry run or checkCase that only builds the
   // solver does not start them.
   explicit BoomerAmgSolver(const LinearSolverConfig& config)
-      : config_(config), krylov_(hypreKrylov(config.amgKrylov)), name_(krylov_.name + "/BoomerAMG") {}
+      : config_(config),
+        krylov_(hypreKrylov(config.amgKrylov)),
+        name_(krylov_.name + "/BoomerAMG"),
+        laggedConfig_(laggedConfig(config)) {}
   BoomerAmgSolver(const BoomerAmgSolver&) = delete;
   BoomerAmgSolver& operator=(const BoomerAmgSolver&) = delete;
   ~BoomerAmgSolver() override { destroySolvers(); }
@@ -363,14 +376,12 @@ class BoomerAmgSolver final : public LinearSolver {
   SolveStats solve(const Vector& b, Vector& x) override {
     requireComputed(computed_, rows_.rows, b, name_);
     if (x.size() != b.size()) x = Vector::Zero(b.size());
-    if (b.norm() == 0.0) x.setZero();            // the exact solution; hypre's relative test needs |b| > 0
-    rhs_.attach(const_cast<double*>(b.data()));  // hypre's Krylov methods only read b
-    const SolveStats stats =
-        iterateToTolerance(rows_, b, x, config_, name_,
-                           [&](int remaining, double, Vector& guess) { return runKrylov(remaining, guess); });
-    rhs_.attach(nullptr);
+    if (b.norm() == 0.0) x.setZero();  // the exact solution; hypre's relative test needs |b| > 0
+    SolveStats stats = age_ > 0 ? solveWithKeptHierarchy(b, x) : krylovSolve(b, x, config_);
+    stats.factorisations = factorisationCount_;  // the AMG set-ups so far
     return stats;
   }
+
 
   std::string name() const override { return name_; }
 
@@ -385,26 +396,76 @@ class BoomerAmgSolver final : public LinearSolver {
   void prepare() {
     ensureMpiAndHypre();
     computed_ = false;
-    destroySolvers();
   }
 
-  /// Points hypre at the rows A (kept until the next compute()), checks the diagonal, builds the
-  /// AMG hierarchy.
+  /// The configuration of a solve with a kept hierarchy: at most max(2 reuseIterations, 10)
+  /// iterations, as the direct solvers' GMRES on a kept LU.
+  static LinearSolverConfig laggedConfig(const LinearSolverConfig& config) {
+    LinearSolverConfig lagged = config;
+    lagged.maxIterations = std::min(config.maxIterations, std::max(2 * config.reuseIterations, 10));
+    return lagged;
+  }
+
+  /// Points hypre at the rows A (kept until the next compute()), checks the diagonal, and builds the
+  /// AMG hierarchy, or keeps the previous one (reuseFactorisation: its coarse levels then come from
+  /// an earlier matrix, while its finest level, the smoother and the Krylov method use A).
   void setUp(const CsrView& A) {
+    const bool keep = config_.reuseFactorisation > 0 && solver_ != nullptr && A.rows == hierarchyRows_ &&
+                      age_ < config_.reuseFactorisation && !rebuildNext_;
+    if (!keep) destroySolvers();  // before the matrix it points at may be re-created
     rows_ = A;
     if (!pattern_.matches(A)) {
       ++analysisCount_;
       pattern_.assign(A);
     }
     requireUsableDiagonal();
-    hypreMatrix_.point(A);
+    hypreMatrix_.point(A);  // the same hypre matrix for the same size: a kept hierarchy's finest level
     if (rhs_.size() != A.rows) {
       rhs_.create(A.rows);
       solution_.create(A.rows);
     }
+    if (keep)
+      ++age_;
+    else
+      buildHierarchy();
+    computed_ = true;
+  }
+
+  void buildHierarchy() {
+    destroySolvers();
     setUpSolvers();
     ++factorisationCount_;
-    computed_ = true;
+    hierarchyRows_ = rows_.rows;
+    age_ = 0;
+    rebuildNext_ = false;
+  }
+
+  /// A solve with a kept hierarchy (reuseFactorisation): one that needs more than reuseIterations
+  /// makes the next compute() build afresh; one that fails within the lagged limit rebuilds now, on
+  /// this matrix, and starts again from the caller's guess.
+  SolveStats solveWithKeptHierarchy(const Vector& b, Vector& x) {
+    guess_ = x;
+    try {
+      const SolveStats stats = krylovSolve(b, x, laggedConfig_);
+      if (stats.iterations > config_.reuseIterations) rebuildNext_ = true;
+      return stats;
+    } catch (const NumericalError&) {
+      x = guess_;
+      buildHierarchy();
+    }
+    return krylovSolve(b, x, config_);
+  }
+
+  /// The Krylov method to config's tolerance within its maxIterations (throws when not converged).
+  SolveStats krylovSolve(const Vector& b, Vector& x, const LinearSolverConfig& config) {
+    rhs_.attach(const_cast<double*>(b.data()));  // hypre's Krylov methods only read b
+    struct Detach {
+      HypreVector& v;
+      ~Detach() { v.attach(nullptr); }
+    } detach{rhs_};
+    return iterateToTolerance(rows_, b, x, config, name_, [&](int remaining, double, Vector& guess) {
+      return runKrylov(remaining, config.tolerance, guess);
+    });
   }
 
   /// The AMG smoothers divide by the diagonal: a zero row is a singular matrix, a zero diagonal in a
@@ -458,9 +519,9 @@ class BoomerAmgSolver final : public LinearSolver {
   /// residual (hypre's test is |r| <= tol |b|, on the true residual for right-preconditioned GMRES and on
   /// BiCGSTAB's recursive one; iterateToTolerance judges the true one). Returns the iterations done;
   /// x holds the new iterate.
-  int runKrylov(int maxIterations, Vector& x) {
+  int runKrylov(int maxIterations, double tolerance, Vector& x) {
     solution_.attach(x.data());  // hypre iterates in x itself
-    krylov_.setTolerance(solver_, config_.tolerance);
+    krylov_.setTolerance(solver_, tolerance);
     krylov_.setMaxIterations(solver_, maxIterations);
     check(krylov_.solve(solver_, hypreMatrix_.par(), rhs_.par(), solution_.par()), "HYPRE Krylov solve");
     HYPRE_Int iterations = 0;
@@ -489,6 +550,11 @@ class BoomerAmgSolver final : public LinearSolver {
   HypreVector solution_;  ///< over the iterate of the current solve
   HYPRE_Solver amg_ = nullptr;
   HYPRE_Solver solver_ = nullptr;
+  LinearSolverConfig laggedConfig_;  ///< solves with a kept hierarchy
+  int hierarchyRows_ = -1;           ///< size of the matrix the hierarchy was built for
+  int age_ = 0;                      ///< compute() calls the hierarchy has served since it was built
+  bool rebuildNext_ = false;         ///< a solve with the kept hierarchy needed more than reuseIterations
+  Vector guess_;                     ///< the caller's guess, for a solve restarted after a rebuild
 };
 
 }  // namespace

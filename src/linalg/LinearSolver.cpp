@@ -58,9 +58,10 @@ const std::vector<std::pair<std::string, AmgKrylov>>& amgKrylovNames() {
 }  // namespace
 
 std::string reuseFactorisationProblem(const LinearSolverConfig& config) {
-  const bool direct = config.kind == SolverKind::UmfPack || config.kind == SolverKind::Klu;
-  if (config.reuseFactorisation <= 0 || direct) return "";
-  return "reuseFactorisation applies to the direct solvers UMFPACK and KLU only, not to " +
+  const bool keepsSetUp =
+      config.kind == SolverKind::UmfPack || config.kind == SolverKind::Klu || config.kind == SolverKind::BoomerAmg;
+  if (config.reuseFactorisation <= 0 || keepsSetUp) return "";
+  return "reuseFactorisation applies to UMFPACK, KLU and BoomerAMG only, not to " +
          solverKindWords().at(static_cast<std::size_t>(config.kind)) + " (set reuseFactorisation 0)";
 }
 

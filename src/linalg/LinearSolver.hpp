@@ -30,11 +30,12 @@ struct LinearSolverConfig {
   int ilutFillFactor = 10;
   int gmresRestart = 50;                   ///< restart length of GMRES (ILUT) and of BoomerAMG's GMRES
   AmgKrylov amgKrylov = AmgKrylov::Gmres;  ///< BoomerAMG only: its Krylov method
-  /// UMFPACK and KLU only: a numeric LU may serve up to this many later compute() calls as the
-  /// preconditioner of GMRES on their matrices (0: factorise in every compute())
+  /// UMFPACK and KLU: a numeric LU may serve up to this many later compute() calls as the
+  /// preconditioner of GMRES on their matrices; BoomerAMG: the AMG hierarchy may (HypreSolver.cpp).
+  /// 0: factorise or set up in every compute()
   int reuseFactorisation = 0;
-  /// a GMRES solve with a kept LU that needs more iterations than this makes the next compute()
-  /// factorise afresh; such a solve may take at most max(2 reuseIterations, 10) iterations
+  /// a solve with a kept LU or hierarchy that needs more iterations than this makes the next
+  /// compute() start afresh; such a solve may take at most max(2 reuseIterations, 10) iterations
   int reuseIterations = 5;
 };
 
@@ -44,7 +45,8 @@ struct SolveStats {
   double relativeResidual = 0.0;  ///< |A x - b| / |b| (|b| = 0: absolute)
   bool converged = false;
   /// UMFPACK and KLU: numeric factorisations done by the solver so far, this solve included
-  /// (factorisationCount(); with reuseFactorisation it shows which steps refactorised); others: 0
+  /// (factorisationCount(); with reuseFactorisation it shows which steps refactorised); BoomerAMG:
+  /// its hierarchy set-ups; others: 0
   int factorisations = 0;
 };
 
@@ -53,7 +55,8 @@ class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   /// Factorises or preconditions A; A must stay alive and unchanged until the next compute().
-  /// UMFPACK and KLU with reuseFactorisation > 0 may instead keep the previous LU (DirectSolvers.cpp).
+  /// UMFPACK and KLU with reuseFactorisation > 0 may instead keep the previous LU (DirectSolvers.cpp),
+  /// BoomerAMG its previous hierarchy (HypreSolver.cpp).
   virtual void compute(const SparseMatrix& A) = 0;
   /// The same for a matrix held as compressed rows by its assembler (PressureEquation): a backend
   /// that reads rows uses them in place (BoomerAMG: no copy of the matrix), the others its

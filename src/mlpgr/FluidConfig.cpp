@@ -141,13 +141,16 @@ const io::DictSchema& mlpgrSolutionSchema() {
                    "two V-cycles per iteration)"),
        io::integerKey("reuseFactorisation", "0",
                       "UMFPACK and KLU: a numeric LU may serve up to this many later steps as the "
-                      "preconditioner of GMRES (to tolerance) on their pressure matrices (0: factorise "
-                      "every step; with reuse a restart continues the run to the tolerance, not bitwise)",
+                      "preconditioner of GMRES (to tolerance) on their pressure matrices; BoomerAMG: the "
+                      "AMG hierarchy may serve up to this many later steps (their own matrix on the finest "
+                      "level). 0: factorise or set up every step; with reuse a restart continues the run "
+                      "to the tolerance, not bitwise",
                       0, 1000000),
        io::integerKey("reuseIterations", "5",
-                      "With reuseFactorisation: a GMRES solve needing more iterations than this makes the "
-                      "next step factorise afresh (at most max(2 reuseIterations, 10) iterations, then a "
-                      "direct solve)",
+                      "With reuseFactorisation: a solve with a kept LU or hierarchy needing more iterations "
+                      "than this makes the next step factorise or set up afresh (at most max(2 "
+                      "reuseIterations, 10) iterations, then a fresh one at once). BoomerAMG needs 10-25 "
+                      "iterations with a fresh hierarchy: set this above that",
                       1, 1000),
        io::scalarKey("maxRelativeResidual", "1e-6", "-",
                      "A pressure solve with a larger residual stops the run", 0.0, 1.0, true),

@@ -592,7 +592,9 @@ std::vector<std::string> FluidSolver::stepReport() const {
   l2 << linearSolver_->name() << ": solving for p, relative residual = " << stats_.solve.relativeResidual
      << ", iterations " << stats_.solve.iterations;
   if (config_.solution.solver.reuseFactorisation > 0)
-    l2 << ", LU factorisations so far " << stats_.solve.factorisations;
+    l2 << (config_.solution.solver.kind == linalg::SolverKind::BoomerAmg ? ", AMG set-ups so far "
+                                                                          : ", LU factorisations so far ")
+       << stats_.solve.factorisations;
   return {l1.str(), l2.str()};
 }
 

@@ -388,10 +388,10 @@ TEST_P(DirectBackend, SingularFirstMatrixIsReportedWithReuseOn) {
 INSTANTIATE_TEST_SUITE_P(Direct, DirectBackend, ::testing::Values(SolverKind::UmfPack, SolverKind::Klu),
                          kindName);
 
-// reuseFactorisation is a direct-solver setting: with a Krylov or BoomerAMG solver it is an
-// InputError naming the key and the solvers it applies to (checked before hypre's availability).
+// reuseFactorisation keeps a set-up (an LU, an AMG hierarchy): with an ILUT Krylov solver it is an
+// InputError naming the key and the solvers it applies to.
 TEST(LinearSolverConfig, ReuseFactorisationWithAnIterativeSolverIsAnInputError) {
-  for (SolverKind kind : {SolverKind::BiCgStab, SolverKind::Gmres, SolverKind::BoomerAmg}) {
+  for (SolverKind kind : {SolverKind::BiCgStab, SolverKind::Gmres}) {
     LinearSolverConfig config = configFor(kind);
     config.reuseFactorisation = 3;
     try {
@@ -399,7 +399,7 @@ TEST(LinearSolverConfig, ReuseFactorisationWithAnIterativeSolverIsAnInputError) 
       FAIL() << "expected InputError for " << solverKindWords().at(static_cast<std::size_t>(kind));
     } catch (const InputError& error) {
       const std::string expected =
-          "reuseFactorisation applies to the direct solvers UMFPACK and KLU only, not to " +
+          "reuseFactorisation applies to UMFPACK, KLU and BoomerAMG only, not to " +
           solverKindWords().at(static_cast<std::size_t>(kind));
       EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
     }
@@ -889,6 +889,93 @@ TEST_P(AmgKrylovMethod, ZeroDiagonalOfAnAssembledMatrixIsReported) {
     EXPECT_NE(std::string(error.what()).find(solver->name() + ": zero diagonal in row 5"), std::string::npos)
         << error.what();
   }
+}
+
+// reuseFactorisation with BoomerAMG: the hierarchy of the first matrix serves the later ones of a
+// drifting sequence (values 1e-4 k apart, then one entry moved: another pattern), assembled as
+// compressed rows. Each solve must still solve ITS matrix: the Krylov method and the finest level's
+// smoother read the new rows, so the answer must match a fresh LU of that matrix to 1e-6 (the
+// tolerance 1e-10 at cond(A) ~ 1e3), with one set-up for all and no more than reuseIterations each
+// (the fresh hierarchy needs about 10 here).
+TEST_P(AmgKrylovMethod, AKeptHierarchyServesADriftingSequenceOfMatrices) {
+  const SparseMatrix A = convectionDiffusion();
+  std::vector<SparseMatrix> sequence;
+  for (int k = 0; k <= 6; ++k) sequence.push_back(perturbed(A, 1e-4 * k, 41u + static_cast<unsigned>(k)));
+  sequence.push_back(withEntryMoved(sequence.back(), 5, 6, 7));
+  LinearSolverConfig config = amgConfig(GetParam());
+  config.reuseFactorisation = 10;
+  config.reuseIterations = 40;
+  auto solver = makeLinearSolver(config);
+  AssembledMatrix M;
+  Vector x;
+  for (std::size_t k = 0; k < sequence.size(); ++k) {
+    assembleRows(sequence[k], M);
+    solver->compute(M);
+    for (int rhs = 0; rhs < 2; ++rhs) {  // two solves per compute, as the coupling iterations
+      const Vector b = sequence[k] * exactSolution(A.rows(), 0.1 * static_cast<double>(k) + 0.5 * rhs);
+      const SolveStats stats = solver->solve(b, x);
+      EXPECT_TRUE(stats.converged);
+      EXPECT_LE((sequence[k] * x - b).norm() / b.norm(), 1.01e-10) << "matrix " << k;
+      EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, sequence[k], b)), 1e-6) << "matrix " << k;
+      EXPECT_LE(stats.iterations, config.reuseIterations) << "matrix " << k;
+      EXPECT_EQ(stats.factorisations, 1) << "matrix " << k;
+    }
+  }
+  EXPECT_EQ(solver->factorisationCount(), 1);
+}
+
+// reuseFactorisation 2: a hierarchy serves the compute() that built it and at most 2 more, so 7
+// compute() calls need set-ups at calls 1, 4 and 7; a matrix of another size always gets its own.
+TEST_P(AmgKrylovMethod, AHierarchyServesAtMostReuseFactorisationLaterComputes) {
+  LinearSolverConfig config = amgConfig(GetParam());
+  config.reuseFactorisation = 2;
+  config.reuseIterations = 40;
+  auto solver = makeLinearSolver(config);
+  const SparseMatrix A = convectionDiffusion(20);
+  Vector x;
+  std::vector<int> counts;
+  for (int k = 0; k < 7; ++k) {
+    const SparseMatrix M = perturbed(A, 1e-4, 5u + static_cast<unsigned>(k));
+    solver->compute(M);
+    const Vector b = M * exactSolution(M.rows(), 0.3 * k);
+    solver->solve(b, x);
+    EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, M, b)), 1e-6);
+    counts.push_back(solver->factorisationCount());
+  }
+  EXPECT_EQ(counts, (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
+  const SparseMatrix larger = convectionDiffusion(24);
+  solver->compute(larger);
+  const Vector b = larger * exactSolution(larger.rows());
+  solver->solve(b, x);
+  EXPECT_EQ(solver->factorisationCount(), 4);
+  EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, larger, b)), 1e-6);
+}
+
+// An abrupt change (the diagonal times 10) with a kept hierarchy and reuseIterations 2: the solve
+// either needs more than 2 iterations (the next compute() builds afresh) or misses the tolerance
+// within the lagged limit of 10 (solve() builds at once and starts again). Either way it solves the
+// new matrix, and after the next compute() the solver is on a hierarchy of it: 2 set-ups in all.
+TEST_P(AmgKrylovMethod, AnAbruptlyDifferentMatrixGetsAFreshHierarchy) {
+  LinearSolverConfig config = amgConfig(GetParam());
+  config.reuseFactorisation = 10;
+  config.reuseIterations = 2;
+  auto solver = makeLinearSolver(config);
+  const SparseMatrix A = convectionDiffusion();
+  solver->compute(A);
+  Vector x;
+  solver->solve(A * exactSolution(A.rows()), x);
+  SparseMatrix B = A;
+  B.diagonal() *= 10.0;
+  solver->compute(B);
+  EXPECT_EQ(solver->factorisationCount(), 1);  // kept: nothing says yet that it will not do
+  const Vector b = B * exactSolution(B.rows(), 1.0);
+  const SolveStats abrupt = solver->solve(b, x);
+  EXPECT_TRUE(abrupt.iterations > config.reuseIterations || solver->factorisationCount() == 2)
+      << abrupt.iterations << " iterations, " << solver->factorisationCount() << " set-ups";
+  EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, B, b)), 1e-6);
+  solver->compute(B);
+  solver->solve(B * exactSolution(B.rows(), 2.0), x);
+  EXPECT_EQ(solver->factorisationCount(), 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Krylov, AmgKrylovMethod, ::testing::Values(AmgKrylov::Gmres, AmgKrylov::BiCgStab),
