@@ -1,0 +1,56 @@
+#!/usr/bin/python3
+"""Plate deflection at s = 0.3623 m and pressure 0.045 m above the plate base of several elastic runs
+of breakingWaveElasticPlate, each against the time since its own first contact t0 (|Fx| > 1 N/m).
+
+  compareSpacings.py OUTPUT.png CASE:LABEL [CASE:LABEL ...]
+
+Reads postProcessing/{plateForce,plateDeflection,platePressure} of each case (all start-time
+directories, later ones replacing the rows of earlier ones from their start time)."""
+import glob
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def probe(case, name, file):
+    rows = None
+    folders = sorted(glob.glob(f"{case}/postProcessing/{name}/*/{file}"), key=lambda f: float(f.split("/")[-2]))
+    if not folders:
+        sys.exit(f"Error: no {case}/postProcessing/{name}/*/{file}")
+    for path in folders:
+        d = np.atleast_2d(np.loadtxt(path, comments="#"))
+        rows = d if rows is None else np.vstack([rows[rows[:, 0] < d[0, 0]], d])
+    return rows
+
+
+def main(argv):
+    if len(argv) < 2:
+        sys.exit(__doc__)
+    output, runs = argv[0], [a.split(":", 1) if ":" in a else (a, a) for a in argv[1:]]
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
+    for case, label in runs:
+        force = probe(case, "plateForce", "forces.dat")
+        t0 = force[np.argmax(np.abs(force[:, 1]) > 1.0), 0]
+        deflection = probe(case, "plateDeflection", "deflection.dat")
+        pressure = probe(case, "platePressure", "p.dat")
+        top.plot(deflection[:, 0] - t0, -100 * deflection[:, 1], label=f"{label} (t0 = {t0:.3f} s)")
+        bottom.plot(pressure[:, 0] - t0, np.nan_to_num(pressure[:, 1]) / 1000, label=label, lw=0.8)
+    top.axhline(2.5, color="k", ls=":", lw=0.8, label="experiment, peak 2.5 cm at 0.43 s")
+    top.set_ylabel("deflection at s = 0.3623 m [cm]\n(positive away from the water)")
+    bottom.set_ylabel("p 0.045 m above the base [kPa]")
+    bottom.set_xlabel("t - t0 [s]")
+    bottom.set_xlim(-0.1, 1.6)
+    for axes in (top, bottom):
+        axes.grid(alpha=0.3)
+        axes.legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(output, dpi=100)
+    print(f"wrote {output}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
