@@ -316,22 +316,30 @@ TEST_P(DirectBackend, AFactorisationServesAtMostReuseFactorisationLaterComputes)
 // max(2 reuseIterations, 10) iterations (then solve() factorises at once). Either way the answer must
 // match a fresh LU solve to 1e-8, and after the next compute() of the new matrix the solver must be on
 // a factorisation of it: 2 factorisations in all, and a 1-iteration solve.
-TEST_P(DirectBackend, AbruptlyDifferentMatrixMakesTheSolverRefactorise) {
+/// compute(A) and a solve, then compute(B), B = A with its diagonal times 10, and a solve: the kept
+/// set-up is still counted once after compute(B); the solve either needs more than reuseIterations
+/// or set the solver up afresh, and matches a fresh LU of B to `bound`. Returns B.
+SparseMatrix expectAnAbruptChangeIsSolved(LinearSolver& solver, int reuseIterations, double bound, Vector& x) {
   const SparseMatrix A = convectionDiffusion();
-  const int reuseIterations = 2;
-  auto solver = makeLinearSolver(reuseConfig(GetParam(), 10, reuseIterations));
-  solver->compute(A);
-  Vector x;
-  solver->solve(A * exactSolution(A.rows()), x);
+  solver.compute(A);
+  solver.solve(A * exactSolution(A.rows()), x);
   SparseMatrix B = A;
   B.diagonal() *= 10.0;
-  solver->compute(B);
-  EXPECT_EQ(solver->factorisationCount(), 1);  // kept: nothing says yet that it will not do
+  solver.compute(B);
+  EXPECT_EQ(solver.factorisationCount(), 1);  // kept: nothing says yet that it will not do
   const Vector b = B * exactSolution(B.rows(), 1.0);
-  const SolveStats abrupt = solver->solve(b, x);
-  EXPECT_TRUE(abrupt.iterations > reuseIterations || solver->factorisationCount() == 2)
-      << abrupt.iterations << " iterations, " << solver->factorisationCount() << " factorisations";
-  EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), B, b)), 1e-8);
+  const SolveStats abrupt = solver.solve(b, x);
+  EXPECT_TRUE(abrupt.iterations > reuseIterations || solver.factorisationCount() == 2)
+      << abrupt.iterations << " iterations, " << solver.factorisationCount() << " set-ups";
+  EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, B, b)), bound);
+  return B;
+}
+
+TEST_P(DirectBackend, AbruptlyDifferentMatrixMakesTheSolverRefactorise) {
+  const int reuseIterations = 2;
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 10, reuseIterations));
+  Vector x;
+  const SparseMatrix B = expectAnAbruptChangeIsSolved(*solver, reuseIterations, 1e-8, x);
   solver->compute(B);
   const Vector b2 = B * exactSolution(B.rows(), 2.0);
   const SolveStats next = solver->solve(b2, x);
@@ -960,19 +968,8 @@ TEST_P(AmgKrylovMethod, AnAbruptlyDifferentMatrixGetsAFreshHierarchy) {
   config.reuseFactorisation = 10;
   config.reuseIterations = 2;
   auto solver = makeLinearSolver(config);
-  const SparseMatrix A = convectionDiffusion();
-  solver->compute(A);
   Vector x;
-  solver->solve(A * exactSolution(A.rows()), x);
-  SparseMatrix B = A;
-  B.diagonal() *= 10.0;
-  solver->compute(B);
-  EXPECT_EQ(solver->factorisationCount(), 1);  // kept: nothing says yet that it will not do
-  const Vector b = B * exactSolution(B.rows(), 1.0);
-  const SolveStats abrupt = solver->solve(b, x);
-  EXPECT_TRUE(abrupt.iterations > config.reuseIterations || solver->factorisationCount() == 2)
-      << abrupt.iterations << " iterations, " << solver->factorisationCount() << " set-ups";
-  EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, B, b)), 1e-6);
+  const SparseMatrix B = expectAnAbruptChangeIsSolved(*solver, config.reuseIterations, 1e-6, x);
   solver->compute(B);
   solver->solve(B * exactSolution(B.rows(), 2.0), x);
   EXPECT_EQ(solver->factorisationCount(), 2);
