@@ -294,21 +294,28 @@ TEST_P(DirectBackend, ReusedFactorisationMatchesAFreshDirectSolve) {
 
 // reuseFactorisation 2: an LU serves the compute() that made it and at most 2 more, so 7 compute()
 // calls of nearly the same matrix need factorisations at calls 1, 4 and 7.
-TEST_P(DirectBackend, AFactorisationServesAtMostReuseFactorisationLaterComputes) {
+/// Seven compute() and solve() calls of nearly the same matrix (20 x 20 grid, values 1e-4 apart), each
+/// answer within `bound` of a fresh LU; the set-up count after each (checked against what the logs
+/// print, SolveStats::factorisations).
+std::vector<int> setUpCountsOverSevenComputes(LinearSolver& solver, double bound, Vector& x) {
   const SparseMatrix A = convectionDiffusion(20);
-  auto solver = makeLinearSolver(reuseConfig(GetParam(), 2));
-  Vector x;
   std::vector<int> counts;
   for (int k = 0; k < 7; ++k) {
     const SparseMatrix M = perturbed(A, 1e-4, 5u + static_cast<unsigned>(k));
-    solver->compute(M);
+    solver.compute(M);
     const Vector b = M * exactSolution(M.rows(), 0.3 * k);
-    const SolveStats stats = solver->solve(b, x);
-    EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), M, b)), 1e-8);
-    EXPECT_EQ(stats.factorisations, solver->factorisationCount());  // the count the logs print
-    counts.push_back(solver->factorisationCount());
+    const SolveStats stats = solver.solve(b, x);
+    EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, M, b)), bound);
+    EXPECT_EQ(stats.factorisations, solver.factorisationCount());
+    counts.push_back(solver.factorisationCount());
   }
-  EXPECT_EQ(counts, (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
+  return counts;
+}
+
+TEST_P(DirectBackend, AFactorisationServesAtMostReuseFactorisationLaterComputes) {
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 2));
+  Vector x;
+  EXPECT_EQ(setUpCountsOverSevenComputes(*solver, 1e-8, x), (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
 }
 
 // An abrupt change (diagonal times 10: A_old^-1 A is far from the identity) makes GMRES with the kept
@@ -810,6 +817,14 @@ LinearSolverConfig amgConfig(AmgKrylov krylov) {
   return config;
 }
 
+/// BoomerAMG keeping its hierarchy for `reuse` later computes, rebuilt after a solve above `iterations`.
+LinearSolverConfig amgReuseConfig(AmgKrylov krylov, int reuse, int iterations) {
+  LinearSolverConfig config = amgConfig(krylov);
+  config.reuseFactorisation = reuse;
+  config.reuseIterations = iterations;
+  return config;
+}
+
 std::string krylovName(const ::testing::TestParamInfo<AmgKrylov>& param) {
   return amgKrylovWords().at(static_cast<std::size_t>(param.param));
 }
@@ -910,9 +925,7 @@ TEST_P(AmgKrylovMethod, AKeptHierarchyServesADriftingSequenceOfMatrices) {
   std::vector<SparseMatrix> sequence;
   for (int k = 0; k <= 6; ++k) sequence.push_back(perturbed(A, 1e-4 * k, 41u + static_cast<unsigned>(k)));
   sequence.push_back(withEntryMoved(sequence.back(), 5, 6, 7));
-  LinearSolverConfig config = amgConfig(GetParam());
-  config.reuseFactorisation = 10;
-  config.reuseIterations = 40;
+  const LinearSolverConfig config = amgReuseConfig(GetParam(), 10, 40);
   auto solver = makeLinearSolver(config);
   AssembledMatrix M;
   Vector x;
@@ -935,22 +948,9 @@ TEST_P(AmgKrylovMethod, AKeptHierarchyServesADriftingSequenceOfMatrices) {
 // reuseFactorisation 2: a hierarchy serves the compute() that built it and at most 2 more, so 7
 // compute() calls need set-ups at calls 1, 4 and 7; a matrix of another size always gets its own.
 TEST_P(AmgKrylovMethod, AHierarchyServesAtMostReuseFactorisationLaterComputes) {
-  LinearSolverConfig config = amgConfig(GetParam());
-  config.reuseFactorisation = 2;
-  config.reuseIterations = 40;
-  auto solver = makeLinearSolver(config);
-  const SparseMatrix A = convectionDiffusion(20);
+  auto solver = makeLinearSolver(amgReuseConfig(GetParam(), 2, 40));
   Vector x;
-  std::vector<int> counts;
-  for (int k = 0; k < 7; ++k) {
-    const SparseMatrix M = perturbed(A, 1e-4, 5u + static_cast<unsigned>(k));
-    solver->compute(M);
-    const Vector b = M * exactSolution(M.rows(), 0.3 * k);
-    solver->solve(b, x);
-    EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, M, b)), 1e-6);
-    counts.push_back(solver->factorisationCount());
-  }
-  EXPECT_EQ(counts, (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
+  EXPECT_EQ(setUpCountsOverSevenComputes(*solver, 1e-6, x), (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
   const SparseMatrix larger = convectionDiffusion(24);
   solver->compute(larger);
   const Vector b = larger * exactSolution(larger.rows());
@@ -964,12 +964,9 @@ TEST_P(AmgKrylovMethod, AHierarchyServesAtMostReuseFactorisationLaterComputes) {
 // within the lagged limit of 10 (solve() builds at once and starts again). Either way it solves the
 // new matrix, and after the next compute() the solver is on a hierarchy of it: 2 set-ups in all.
 TEST_P(AmgKrylovMethod, AnAbruptlyDifferentMatrixGetsAFreshHierarchy) {
-  LinearSolverConfig config = amgConfig(GetParam());
-  config.reuseFactorisation = 10;
-  config.reuseIterations = 2;
-  auto solver = makeLinearSolver(config);
+  auto solver = makeLinearSolver(amgReuseConfig(GetParam(), 10, 2));
   Vector x;
-  const SparseMatrix B = expectAnAbruptChangeIsSolved(*solver, config.reuseIterations, 1e-6, x);
+  const SparseMatrix B = expectAnAbruptChangeIsSolved(*solver, 2, 1e-6, x);
   solver->compute(B);
   solver->solve(B * exactSolution(B.rows(), 2.0), x);
   EXPECT_EQ(solver->factorisationCount(), 2);
