@@ -207,19 +207,15 @@ template <class LuBackend>
 class DirectSolver final : public LinearSolver {
  public:
   DirectSolver(const LinearSolverConfig& config, std::string solverName)
-      : name_(std::move(solverName)),
-        reuseFactorisation_(config.reuseFactorisation),
-        reuseIterations_(config.reuseIterations),
-        laggedIterationLimit_(std::max(2 * config.reuseIterations, 10)),
-        tolerance_(config.tolerance) {}
+      : name_(std::move(solverName)), kept_(config), tolerance_(config.tolerance) {}
 
   void compute(const SparseMatrix& A) override {
     matrix_ = nullptr;
     assembled_ = nullptr;
     requireSquare(A, name_);
     const SparseMatrix& M = compressedView(A, storage_);
-    if (mayKeepFactorisation(M.rows())) {
-      keepFactorisation();
+    if (kept_.mayServe(M.rows())) {
+      kept_.serve();
       matrix_ = &M;
       return;
     }
@@ -229,12 +225,12 @@ class DirectSolver final : public LinearSolver {
   /// As compute(A.csc()), but a step that keeps the LU runs GMRES on A's rows in place: the
   /// column-major form is built only when a factorisation needs it.
   void computeAssembled(const AssembledMatrix& A) override {
-    if (!mayKeepFactorisation(A.rows())) {
+    if (!kept_.mayServe(A.rows())) {
       compute(A.csc());
       return;
     }
     matrix_ = nullptr;
-    keepFactorisation();
+    kept_.serve();
     assembled_ = &A;
   }
 
@@ -243,7 +239,7 @@ class DirectSolver final : public LinearSolver {
       requireComputed(true, assembled_->rows(), b, name_);
     else
       requireComputed(matrix_, b, name_);
-    SolveStats stats = luIsCurrent_ ? directSolve(b, x) : laggedSolve(b, x);
+    SolveStats stats = kept_.lagging() ? laggedSolve(b, x) : directSolve(b, x);
     stats.factorisations = factorisationCount_;
     return stats;
   }
@@ -251,21 +247,11 @@ class DirectSolver final : public LinearSolver {
   std::string name() const override { return name_; }
 
   void startAfresh() override {
-    refactoriseNext_ = true;  // a kept LU serves no later matrix
+    kept_.renewNext();  // a kept LU serves no later matrix
     pattern_.clear();         // and the next factorisation analyses its pattern, as a new solver's does
   }
 
  private:
-  bool mayKeepFactorisation(Eigen::Index rows) const {
-    return reuseFactorisation_ > 0 && haveFactorisation_ && rows == factorisedRows_ &&
-           age_ < reuseFactorisation_ && !refactoriseNext_;
-  }
-
-  void keepFactorisation() {
-    ++age_;
-    luIsCurrent_ = false;
-  }
-
   /// The current matrix column-major (built from the assembled rows on first need).
   const SparseMatrix& currentMatrix() {
     if (matrix_ == nullptr) matrix_ = &compressedView(assembled_->csc(), storage_);
@@ -275,17 +261,13 @@ class DirectSolver final : public LinearSolver {
   /// Analyses M if its pattern is new, factorises it, and makes it the current matrix.
   void factorise(const SparseMatrix& M) {
     matrix_ = nullptr;
-    haveFactorisation_ = false;
+    kept_.discard();
     const SingleThreadedScope serialBlas;  // small fronts: a threaded BLAS only adds overhead
     if (!pattern_.matches(M)) analyse(M);
     const bool factorised = lu_.factorise(M);
     ++factorisationCount_;
     if (!factorised) throw NumericalError(singularMessage(name_, "LU factorisation failed"));
-    haveFactorisation_ = true;
-    luIsCurrent_ = true;
-    refactoriseNext_ = false;
-    age_ = 0;
-    factorisedRows_ = M.rows();
+    kept_.made(M.rows());
     matrix_ = &M;
   }
 
@@ -320,7 +302,8 @@ class DirectSolver final : public LinearSolver {
   template <class Matrix>
   SolveStats laggedSolve(const Matrix& A, const Vector& b, Vector& x) {
     if (x.size() != b.size() || !x.allFinite()) x = Vector::Zero(b.size());
-    gmres_.resize(rowsOf(A), laggedIterationLimit_);
+    const int limit = kept_.laggedIterationLimit();
+    gmres_.resize(rowsOf(A), limit);
     const double bNorm = b.norm();
     const double scale = bNorm > 0.0 ? bNorm : 1.0;  // relativeResidual(): absolute when b = 0
     SolveStats stats;
@@ -331,9 +314,8 @@ class DirectSolver final : public LinearSolver {
         const SingleThreadedScope serialBlas;
         if (!lu_.precondition(v.data(), z.data())) luFailed = true;
       };
-      while (stats.relativeResidual > tolerance_ && stats.iterations < laggedIterationLimit_ && !luFailed) {
-        const int cycleIterations =
-            gmres_.cycle(A, x, tolerance_ * scale, laggedIterationLimit_ - stats.iterations, precondition);
+      while (stats.relativeResidual > tolerance_ && stats.iterations < limit && !luFailed) {
+        const int cycleIterations = gmres_.cycle(A, x, tolerance_ * scale, limit - stats.iterations, precondition);
         stats.iterations += cycleIterations;
         stats.relativeResidual = gmres_.residualNorm(A, b, x) / scale;
         if (cycleIterations == 0 || !std::isfinite(stats.relativeResidual)) break;  // stagnation or NaN
@@ -341,7 +323,7 @@ class DirectSolver final : public LinearSolver {
       stats.converged = !luFailed && stats.relativeResidual <= tolerance_;  // false for NaN
     }
     if (stats.converged) {
-      if (stats.iterations > reuseIterations_) refactoriseNext_ = true;
+      kept_.laggedSolveTook(stats.iterations);
       return stats;
     }
     // Not converged: the kept LU no longer fits this matrix (or the matrix is singular).
@@ -371,15 +353,8 @@ class DirectSolver final : public LinearSolver {
   /// a fallback factorisation needs the column-major form)
   const AssembledMatrix* assembled_ = nullptr;
 
-  const int reuseFactorisation_;    ///< compute() calls an LU may serve after its own (0: none)
-  const int reuseIterations_;       ///< more GMRES iterations than this: refactorise next compute()
-  const int laggedIterationLimit_;  ///< GMRES iterations before falling back to a fresh LU
-  const double tolerance_;          ///< relative residual of the GMRES solves
-  bool haveFactorisation_ = false;  ///< lu_ holds a valid numeric factorisation
-  bool luIsCurrent_ = false;        ///< lu_ is the factorisation of *matrix_
-  bool refactoriseNext_ = false;    ///< a GMRES solve needed more than reuseIterations
-  int age_ = 0;                     ///< compute() calls served by lu_ since it was computed
-  Eigen::Index factorisedRows_ = 0;
+  KeptSetUp kept_;          ///< whether lu_ may serve the next matrix, and whether it is *matrix_'s
+  const double tolerance_;  ///< relative residual of the GMRES solves
   RightPreconditionedGmres gmres_;
 };
 

@@ -361,7 +361,8 @@ class BoomerAmgSolver final : public LinearSolver {
       : config_(config),
         krylov_(hypreKrylov(config.amgKrylov)),
         name_(krylov_.name + "/BoomerAMG"),
-        laggedConfig_(laggedConfig(config)) {}
+        kept_(config),
+        laggedConfig_(laggedConfig(config, kept_)) {}
   BoomerAmgSolver(const BoomerAmgSolver&) = delete;
   BoomerAmgSolver& operator=(const BoomerAmgSolver&) = delete;
   ~BoomerAmgSolver() override { destroySolvers(); }
@@ -377,13 +378,13 @@ class BoomerAmgSolver final : public LinearSolver {
     requireComputed(computed_, rows_.rows, b, name_);
     if (x.size() != b.size()) x = Vector::Zero(b.size());
     if (b.norm() == 0.0) x.setZero();  // the exact solution; hypre's relative test needs |b| > 0
-    SolveStats stats = age_ > 0 ? solveWithKeptHierarchy(b, x) : krylovSolve(b, x, config_);
+    SolveStats stats = kept_.lagging() ? solveWithKeptHierarchy(b, x) : krylovSolve(b, x, config_);
     stats.factorisations = factorisationCount_;  // the AMG set-ups so far
     return stats;
   }
 
-
   std::string name() const override { return name_; }
+
 
  protected:
   void computeAssembled(const AssembledMatrix& A) override {
@@ -398,11 +399,11 @@ class BoomerAmgSolver final : public LinearSolver {
     computed_ = false;
   }
 
-  /// The configuration of a solve with a kept hierarchy: at most max(2 reuseIterations, 10)
-  /// iterations, as the direct solvers' GMRES on a kept LU.
-  static LinearSolverConfig laggedConfig(const LinearSolverConfig& config) {
+  /// The configuration of a solve with a kept hierarchy: at most the kept set-up's lagged limit of
+  /// iterations, as the direct solvers' GMRES on a kept LU (and no more than maxIterations).
+  static LinearSolverConfig laggedConfig(const LinearSolverConfig& config, const KeptSetUp& kept) {
     LinearSolverConfig lagged = config;
-    lagged.maxIterations = std::min(config.maxIterations, std::max(2 * config.reuseIterations, 10));
+    lagged.maxIterations = std::min(config.maxIterations, kept.laggedIterationLimit());
     return lagged;
   }
 
@@ -410,8 +411,7 @@ class BoomerAmgSolver final : public LinearSolver {
   /// AMG hierarchy, or keeps the previous one (reuseFactorisation: its coarse levels then come from
   /// an earlier matrix, while its finest level, the smoother and the Krylov method use A).
   void setUp(const CsrView& A) {
-    const bool keep = config_.reuseFactorisation > 0 && solver_ != nullptr && A.rows == hierarchyRows_ &&
-                      age_ < config_.reuseFactorisation && !rebuildNext_;
+    const bool keep = kept_.mayServe(A.rows);
     if (!keep) destroySolvers();  // before the matrix it points at may be re-created
     rows_ = A;
     if (!pattern_.matches(A)) {
@@ -425,19 +425,18 @@ class BoomerAmgSolver final : public LinearSolver {
       solution_.create(A.rows);
     }
     if (keep)
-      ++age_;
+      kept_.serve();
     else
       buildHierarchy();
     computed_ = true;
   }
 
   void buildHierarchy() {
+    kept_.discard();
     destroySolvers();
     setUpSolvers();
     ++factorisationCount_;
-    hierarchyRows_ = rows_.rows;
-    age_ = 0;
-    rebuildNext_ = false;
+    kept_.made(rows_.rows);
   }
 
   /// A solve with a kept hierarchy (reuseFactorisation): one that needs more than reuseIterations
@@ -447,7 +446,7 @@ class BoomerAmgSolver final : public LinearSolver {
     guess_ = x;
     try {
       const SolveStats stats = krylovSolve(b, x, laggedConfig_);
-      if (stats.iterations > config_.reuseIterations) rebuildNext_ = true;
+      kept_.laggedSolveTook(stats.iterations);
       return stats;
     } catch (const NumericalError&) {
       x = guess_;
@@ -550,10 +549,8 @@ class BoomerAmgSolver final : public LinearSolver {
   HypreVector solution_;  ///< over the iterate of the current solve
   HYPRE_Solver amg_ = nullptr;
   HYPRE_Solver solver_ = nullptr;
+  KeptSetUp kept_;                   ///< whether the hierarchy may serve the next matrix
   LinearSolverConfig laggedConfig_;  ///< solves with a kept hierarchy
-  int hierarchyRows_ = -1;           ///< size of the matrix the hierarchy was built for
-  int age_ = 0;                      ///< compute() calls the hierarchy has served since it was built
-  bool rebuildNext_ = false;         ///< a solve with the kept hierarchy needed more than reuseIterations
   Vector guess_;                     ///< the caller's guess, for a solve restarted after a rebuild
 };
 

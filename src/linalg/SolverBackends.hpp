@@ -1,5 +1,6 @@
 #pragma once
 // Internal to linalg: the concrete backends behind makeLinearSolver() and the helpers they share.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -20,6 +21,52 @@ std::unique_ptr<LinearSolver> makeGmresSolver(const LinearSolverConfig& config);
 /// hypre GMRES or BiCGSTAB (config.amgKrylov) preconditioned by BoomerAMG (HypreSolver.cpp);
 /// InputError when built without hypre.
 std::unique_ptr<LinearSolver> makeBoomerAmgSolver(const LinearSolverConfig& config);
+
+/// When a set-up kept under reuseFactorisation (a numeric LU, an AMG hierarchy) may serve the next
+/// compute(): one exists, it was made for a matrix of that size, it has served fewer than
+/// reuseFactorisation later calls, and no solve with it since needed more than reuseIterations
+/// (nor did startAfresh() ask for a new one). A solve with a kept set-up may take at most
+/// max(2 reuseIterations, 10) iterations before the backend makes a fresh one.
+class KeptSetUp {
+ public:
+  explicit KeptSetUp(const LinearSolverConfig& config)
+      : reuse_(config.reuseFactorisation),
+        reuseIterations_(config.reuseIterations),
+        laggedIterationLimit_(std::max(2 * config.reuseIterations, 10)) {}
+
+  bool mayServe(Eigen::Index rows) const {
+    return reuse_ > 0 && valid_ && rows == rows_ && age_ < reuse_ && !renewNext_;
+  }
+  /// The set-up serves one more compute() than its own.
+  void serve() { ++age_; }
+  /// The set-up is being replaced (and is unusable until made()).
+  void discard() { valid_ = false; }
+  /// A new set-up of a rows x rows matrix was made.
+  void made(Eigen::Index rows) {
+    valid_ = true;
+    rows_ = rows;
+    age_ = 0;
+    renewNext_ = false;
+  }
+  /// The next compute() makes a new set-up whatever it is given.
+  void renewNext() { renewNext_ = true; }
+  /// A solve with the kept set-up converged in `iterations`: too many make the next compute() renew it.
+  void laggedSolveTook(int iterations) {
+    if (iterations > reuseIterations_) renewNext_ = true;
+  }
+  /// True when the set-up serves a later matrix than the one it was made for.
+  bool lagging() const { return age_ > 0; }
+  int laggedIterationLimit() const { return laggedIterationLimit_; }
+
+ private:
+  int reuse_;                 ///< compute() calls a set-up may serve after its own (0: none)
+  int reuseIterations_;       ///< more iterations than this: renew at the next compute()
+  int laggedIterationLimit_;  ///< iterations of a lagged solve before a fresh set-up
+  bool valid_ = false;
+  bool renewNext_ = false;
+  int age_ = 0;  ///< compute() calls served since the set-up was made
+  Eigen::Index rows_ = 0;
+};
 
 /// |A x - b| / |b|, or |A x - b| when b = 0 (dimensionless / units of b).
 double relativeResidual(const SparseMatrix& A, const Vector& x, const Vector& b);

@@ -342,6 +342,32 @@ SparseMatrix expectAnAbruptChangeIsSolved(LinearSolver& solver, int reuseIterati
   return B;
 }
 
+/// startAfresh() (called at every write, so that a restart solves alike) drops the kept set-up and
+/// the pattern: the next compute() of a nearly equal matrix, which would have kept it, makes a new
+/// set-up and a new analysis, as a new solver's first compute() does.
+void expectStartAfreshRenewsTheSetUp(LinearSolver& solver) {
+  const SparseMatrix A = convectionDiffusion(20);
+  Vector x;
+  solver.compute(A);
+  solver.solve(A * exactSolution(A.rows()), x);
+  const SparseMatrix near = perturbed(A, 1e-6, 3u);
+  solver.compute(near);
+  solver.solve(near * exactSolution(A.rows()), x);
+  EXPECT_EQ(solver.factorisationCount(), 1);  // kept, without startAfresh()
+  solver.startAfresh();
+  solver.compute(near);
+  const Vector b = near * exactSolution(A.rows(), 1.0);
+  solver.solve(b, x);
+  EXPECT_EQ(solver.factorisationCount(), 2);
+  EXPECT_EQ(solver.analysisCount(), 2);
+  EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, near, b)), 1e-6);
+}
+
+TEST_P(DirectBackend, StartAfreshDropsTheKeptFactorisation) {
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 10, 8));
+  expectStartAfreshRenewsTheSetUp(*solver);
+}
+
 TEST_P(DirectBackend, AbruptlyDifferentMatrixMakesTheSolverRefactorise) {
   const int reuseIterations = 2;
   auto solver = makeLinearSolver(reuseConfig(GetParam(), 10, reuseIterations));
