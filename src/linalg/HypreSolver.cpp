@@ -385,6 +385,10 @@ class BoomerAmgSolver final : public LinearSolver {
 
   std::string name() const override { return name_; }
 
+  void startAfresh() override {
+    kept_.renewNext();  // a kept hierarchy serves no later matrix
+    pattern_.clear();
+  }
 
  protected:
   void computeAssembled(const AssembledMatrix& A) override {

@@ -985,6 +985,11 @@ TEST_P(AmgKrylovMethod, AHierarchyServesAtMostReuseFactorisationLaterComputes) {
   EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, larger, b)), 1e-6);
 }
 
+TEST_P(AmgKrylovMethod, StartAfreshDropsTheKeptHierarchy) {
+  auto solver = makeLinearSolver(amgReuseConfig(GetParam(), 10, 40));
+  expectStartAfreshRenewsTheSetUp(*solver);
+}
+
 // An abrupt change (the diagonal times 10) with a kept hierarchy and reuseIterations 2: the solve
 // either needs more than 2 iterations (the next compute() builds afresh) or misses the tolerance
 // within the lagged limit of 10 (solve() builds at once and starts again). Either way it solves the
