@@ -4,9 +4,9 @@ of breakingWaveElasticPlate, each against the time since its own first contact t
 
   compareSpacings.py OUTPUT.png CASE:LABEL [CASE:LABEL ...]
 
-Reads postProcessing/{plateForce,plateDeflection,platePressure} of each case (all start-time
-directories, later ones replacing the rows of earlier ones from their start time)."""
-import glob
+Reads postProcessing/{plateForce,plateDeflection,platePressure} of each case with plotProbes.readProbes
+(all start-time directories of a restarted run)."""
+import os
 import sys
 
 import matplotlib
@@ -15,16 +15,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "utilities", "plotProbes"))
+import plotProbes  # noqa: E402
+
 
 def probe(case, name, file):
-    rows = None
-    folders = sorted(glob.glob(f"{case}/postProcessing/{name}/*/{file}"), key=lambda f: float(f.split("/")[-2]))
-    if not folders:
-        sys.exit(f"Error: no {case}/postProcessing/{name}/*/{file}")
-    for path in folders:
-        d = np.atleast_2d(np.loadtxt(path, comments="#"))
-        rows = d if rows is None else np.vstack([rows[rows[:, 0] < d[0, 0]], d])
-    return rows
+    """Time in column 0, the probe columns after it."""
+    try:
+        table = plotProbes.readProbes(case, name, file)
+    except plotProbes.ProbeError as error:
+        sys.exit(f"Error: {error}")
+    return np.column_stack([table.time, table.values])
 
 
 def main(argv):
