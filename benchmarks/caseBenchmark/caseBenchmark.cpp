@@ -7,13 +7,13 @@
 // Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES|BoomerAMG|BiCGSTAB/BoomerAMG]
 //                      [spacing=0.05]
 //                      [basis=linear|quadratic] [reuseFactorisation=0]
-//        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0]
+//        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0] [depth=1]
 // reuseFactorisation N > 0 (UMFPACK, KLU; key of system/mlpgrSolution) lets an LU serve up to N later
 // steps as the preconditioner of GMRES; the environment variable MLPGR_REUSE_ITERATIONS sets
 // reuseIterations (default 5). Both modes then print the numeric factorisations of the timed steps
 // (the breakdown mode also counts the warm-up step's).
 // The scaling mode runs the same tank at about N1, N2, ... particles (dx = sqrt(40 m^2 / N),
-// dt = dx / (5 m/s)), each
+// dt = dx / (5 m/s); with depth D [m] the tank is D deep and 40 m^2 / D long), each
 // size in a child process of its own so that its peak memory is its own, without output, and fits
 // the growth exponent p of the step time ~ N^p (log-log least squares). It prints the wall and the
 // CPU time per particle-step: on a machine shared with other jobs the CPU time of a 1-thread run is
@@ -51,10 +51,11 @@ constexpr double scalingSpeed = 5.0;  // dx/dt of the scaling mode [m/s] (the te
 particles::ParticleSet humpTank(double length, double depth, double dx) {
   particles::ParticleSet set;
   set.patches.push_back({"tank", Kind::Wall});
+  const double humpCentre = std::min(5.0, 0.25 * length);  // [m]: 5 m in the 40 m tank
   const int nx = static_cast<int>(std::lround(length / dx));
   for (int i = 1; i < nx; ++i) {
     const double x = i * dx;
-    const double eta = std::abs(x - 5.0) < 1.0 ? 0.05 * (1.0 + std::cos(pi * (x - 5.0))) : 0.0;
+    const double eta = std::abs(x - humpCentre) < 1.0 ? 0.05 * (1.0 + std::cos(pi * (x - humpCentre))) : 0.0;
     const int layers = static_cast<int>(std::lround(depth / dx));
     const double spacing = (depth + eta) / layers;
     for (int j = 1; j <= layers; ++j) set.add(Vec2(x, j * spacing), Kind::Inner);
@@ -89,6 +90,12 @@ double peakMemoryMB() {
 
 /// reuseFactorisation of the runs (command line) and reuseIterations (MLPGR_REUSE_ITERATIONS).
 int reuseFactorisation = 0;
+
+/// Water depth of the scaling mode's tank [m] (command line); its length keeps the area of the
+/// 40 m x 1 m tank, so a size has the same particle count at every depth and only the depth in
+/// particles (the band of the sparse LU) changes.
+double scalingDepth = tankDepth;
+double scalingLength() { return tankLength * tankDepth / scalingDepth; }
 
 /// solverWord: a pressureSolver word, or KRYLOV/BoomerAMG with KRYLOV a krylovSolver word (GMRES,
 /// BiCGSTAB), the name the solver logs.
@@ -187,7 +194,7 @@ RunResult timedRun(double targetParticles, int steps, const std::string& solverW
   const double dx = std::sqrt(tankLength * tankDepth / targetParticles);
   const double dt = dx / scalingSpeed;
   const double setupStart = wallClockSeconds();
-  method::FluidSolver solver(humpTank(tankLength, tankDepth, dx), dx, makeConfig(solverWord, basis));
+  method::FluidSolver solver(humpTank(scalingLength(), scalingDepth, dx), dx, makeConfig(solverWord, basis));
   solver.solveStep(0.0, dt);  // warm-up: symbolic analysis, buffers reach their size
   solver.timing().reset();
   const int warmUpFactorisations = solver.lastStep().solve.factorisations;
@@ -273,7 +280,7 @@ int scalingMode(const std::vector<double>& sizes, int steps, const std::string& 
       "caseBenchmark -scaling: hump tank %g m x %g m, dt = dx / (%g m/s), %d timed steps after one warm-up, "
       "%s, %s basis, "
       "%d thread(s), no output\n",
-      tankLength, tankDepth, scalingSpeed, steps, solverWord.c_str(), basis.c_str(), threadCount());
+      scalingLength(), scalingDepth, scalingSpeed, steps, solverWord.c_str(), basis.c_str(), threadCount());
   std::printf("%10s %9s %10s %12s %12s %12s %9s %7s %7s %10s %12s\n", "particles", "dx [m]", "setup [s]",
               "step [s]", "us/p-step", "cpu us/p-s", "LU share", "iters", "LUs", "peak [MB]", "KB/particle");
   std::vector<double> counts, stepTimes;
@@ -308,13 +315,14 @@ void printUsage() {
       "Usage: caseBenchmark [steps=20] [solver=UMFPACK|KLU|BiCGSTAB|GMRES|BoomerAMG|BiCGSTAB/BoomerAMG] "
       "[spacing=0.05] "
       "[basis=linear|quadratic] [reuseFactorisation=0]\n"
-      "       caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0]\n"
+      "       caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0] [depth=1]\n"
       "reuseFactorisation N > 0 (UMFPACK, KLU): an LU preconditions GMRES for up to N later steps\n"
       "(MLPGR_REUSE_ITERATIONS sets reuseIterations, default 5). BiCGSTAB/BoomerAMG: BoomerAMG with\n"
       "krylovSolver BiCGSTAB (BoomerAMG alone: GMRES).\n"
       "Prints microseconds per particle-step with the breakdown and the peak memory; -scaling runs the\n"
       "tank at about N1, N2, ... particles (each in a child process, no output) and fits the growth\n"
-      "exponent of the step time. Threads: OMP_NUM_THREADS.\n");
+      "exponent of the step time; depth [m] makes the tank that deep and 40 m^2 / depth long (the same\n"
+      "particle count, another depth in particles). Threads: OMP_NUM_THREADS.\n");
 }
 
 /// Stops with a message naming argument `index` (`name`), its word and what was expected, and the usage.
@@ -359,6 +367,9 @@ int run(int argc, char** argv) {
     const std::vector<double> sizes = parseSizes(argv[2]);
     const int steps = integerArgument(argc, argv, 3, "steps", 1, 3);
     reuseFactorisation = integerArgument(argc, argv, 6, "reuseFactorisation", 0, 0);
+    scalingDepth = positiveArgument(argc, argv, 7, "depth", tankDepth);
+    if (scalingLength() < 4.0 * scalingDepth)
+      rejectArgument(argv, 7, "depth", "a depth [m] with the tank (40 m^2 / depth long) at least 4 depths long");
     return scalingMode(sizes, steps, argc > 4 ? argv[4] : "UMFPACK", argc > 5 ? argv[5] : "linear");
   }
   const int steps = integerArgument(argc, argv, 1, "steps", 1, 20);

@@ -3,28 +3,17 @@
 
 With a third argument (a folder), also writes deflection.png (w at s = 0.3623 m) and pressure.png
 (p 0.045 m above the plate base, elastic and rigid) there, times from the elastic run's t0."""
+import os
 import re
 import sys
+
 import numpy as np
 
 elastic, rigid = sys.argv[1], sys.argv[2]
 
 
-def load(path):
-    return np.loadtxt(path, comments="#")
-
-
-def probe(case, name, file):
-    import glob
-    files = sorted(glob.glob(f"{case}/postProcessing/{name}/*/{file}"), key=lambda f: float(f.split("/")[-2]))
-    rows = None
-    for f in files:
-        d = np.atleast_2d(load(f))
-        if rows is None:
-            rows = d
-        else:
-            rows = np.vstack([rows[rows[:, 0] < d[0, 0]], d])
-    return rows
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compareSpacings import probe  # noqa: E402  (all start-time directories of a restarted run)
 
 
 def contact_time(case):
