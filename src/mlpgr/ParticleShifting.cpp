@@ -74,8 +74,22 @@ void ParticleShifting::surfaceNormals(const particles::ParticleSet& set,
   }
 }
 
+bool ParticleShifting::isSpray(const particles::ParticleSet& set, const particles::NeighbourList& neighbours,
+                               std::size_t i, double dx) const {
+  const double reach2 = std::pow(settings_.support * dx, 2);
+  int fluid = 0;
+  for (const std::int32_t* jp = neighbours.begin(i); jp != neighbours.end(i) && fluid < settings_.minNeighbours;
+       ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    const double d2 = (set.position[j] - set.position[i]).squaredNorm();
+    fluid += j != i && particles::isFluid(set.kind[j]) && d2 < reach2 ? 1 : 0;
+  }
+  return fluid < settings_.minNeighbours;
+}
+
 Vec2 ParticleShifting::shiftOf(const particles::ParticleSet& set, const particles::NeighbourList& neighbours,
                                std::size_t i, double dx, double dt) const {
+  if (isSpray(set, neighbours, i, dx)) return Vec2::Zero();
   const double h = 0.5 * settings_.support * dx;
   const double diffusion = settings_.coefficient * h * set.velocity[i].norm() * dt;  // D [m^2]
   Vec2 shift = -diffusion * gradC_[i];
@@ -91,6 +105,19 @@ Vec2 ParticleShifting::shiftOf(const particles::ParticleSet& set, const particle
   }
   const double limit = settings_.maxShift * dx, length = shift.norm();
   return length > limit ? Vec2(shift * (limit / length)) : shift;
+}
+
+Vec2 ParticleShifting::boundedChange(const particles::ParticleSet& set, const particles::NeighbourList& neighbours,
+                                     std::size_t i, double dx, const Vec2& change) const {
+  const double reach2 = std::pow(settings_.support * dx, 2);
+  Vec2 low = set.velocity[i], high = set.velocity[i];
+  for (const std::int32_t* jp = neighbours.begin(i); jp != neighbours.end(i); ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    if (!particles::isFluid(set.kind[j]) || (set.position[j] - set.position[i]).squaredNorm() >= reach2) continue;
+    low = low.cwiseMin(set.velocity[j]);
+    high = high.cwiseMax(set.velocity[j]);
+  }
+  return (set.velocity[i] + change).cwiseMax(low).cwiseMin(high) - set.velocity[i];
 }
 
 ShiftingStats ParticleShifting::apply(particles::ParticleSet& set, const particles::NeighbourList& neighbours,
@@ -122,7 +149,7 @@ ShiftingStats ParticleShifting::apply(particles::ParticleSet& set, const particl
     Eigen::Matrix2d grad;
     if (sfdi.vectorGradient(set.position[i], set.velocity[i], neighbours.begin(i), neighbours.end(i),
                             set.position, set.velocity, fluidOnly, grad))
-      velocityChange[i] = grad.transpose() * shift_[i];
+      velocityChange[i] = boundedChange(set, neighbours, i, dx, grad.transpose() * shift_[i]);
   }
   for (std::size_t i = 0; i < n; ++i) {
     set.position[i] += shift_[i];

@@ -1,6 +1,8 @@
 // Particle shifting (Lind et al. 2012) against properties it must have: no shift of an ordered
 // lattice, a displaced particle pushed back towards its lattice site, no shift across the free
-// surface or into a wall, and the velocity carried to the new position exactly for a linear field.
+// surface or into a wall, the velocity carried to the new position exactly for a linear field, and
+// spray (fewer than minNeighbours fluid neighbours) left in place, and no velocity outside the range
+// of the particle's neighbourhood.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -125,4 +127,73 @@ TEST(ParticleShifting, CarriesALinearVelocityFieldExactly) {
   EXPECT_GT((set.position[p] - Vec2(10.15 * dx, 9.9 * dx)).norm(), 0.01 * dx);  // it did move
   for (std::size_t i : {p, q})
     EXPECT_NEAR((set.velocity[i] - field(set.position[i])).norm(), 0.0, 1e-12) << i;
+}
+
+TEST(ParticleShifting, LeavesSprayAlongAWallInPlace) {
+  // Two surface particles running up a wall (the breaking wave's plate, 2026-12-22): 0.5 dx in front
+  // of a column of wall particles, 0.8 dx apart, at 20 and 10 m/s. Each has one fluid neighbour.
+  // Shifted, the lower one moved along the wall and its velocity took the Taylor term of the
+  // two-particle gradient (-125 1/s here); in the run that fed back through D ~ |u| to 48 m/s.
+  particles::ParticleSet set;
+  for (int j = -4; j <= 6; ++j) set.add(Vec2(0.5 * dx, j * dx), Kind::Wall, Vec2(1, 0));
+  const std::size_t low = set.add(Vec2(0, 0), Kind::FreeSurface);
+  const std::size_t high = set.add(Vec2(0, 0.8 * dx), Kind::FreeSurface);
+  set.velocity[low] = Vec2(0, 20.0);
+  set.velocity[high] = Vec2(0, 10.0);
+  std::vector<std::uint8_t> active(set.size(), 1);
+  const auto neighbours = neighboursOf(set);
+
+  auto shifted = set;
+  method::ParticleShifting(lindSettings()).apply(shifted, neighbours, active, dx, dt);
+  for (std::size_t i : {low, high}) {
+    EXPECT_EQ(shifted.position[i], set.position[i]) << i;
+    EXPECT_EQ(shifted.velocity[i], set.velocity[i]) << i;
+  }
+  // Counted as a body of water (no neighbour minimum) the same pair is shifted along the wall, and
+  // the velocity limiter alone keeps each within the pair's range of 10-20 m/s.
+  method::ShiftingSettings everyParticle = lindSettings();
+  everyParticle.minNeighbours = 0;
+  auto unguarded = set;
+  method::ParticleShifting(everyParticle).apply(unguarded, neighbours, active, dx, dt);
+  EXPECT_GT((unguarded.position[low] - set.position[low]).norm(), 0.1 * dx);
+  for (std::size_t i : {low, high}) {
+    EXPECT_EQ(unguarded.velocity[i].x(), 0.0) << i;
+    EXPECT_GE(unguarded.velocity[i].y(), 10.0) << i;
+    EXPECT_LE(unguarded.velocity[i].y(), 20.0) << i;
+  }
+}
+
+TEST(ParticleShifting, NeverTakesAVelocityOutsideItsNeighbourhoodsRange) {
+  // A disordered lattice (positions displaced by up to 0.3 dx) with a noisy velocity field: the
+  // SFDI gradient of noise overshoots, and the Taylor term u_i += (grad u)^T dr_i would then create
+  // new extremes. After the shift each component of every particle's velocity must lie within the
+  // range of its own and its fluid neighbours' velocities before it (round-off aside).
+  auto set = lattice([](const Vec2&) { return Vec2::Zero(); });
+  unsigned state = 12345u;
+  const auto uniform = [&state]() {  // deterministic, in [-1, 1)
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 8388608.0 - 1.0;
+  };
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    set.position[i] += 0.3 * dx * Vec2(uniform(), uniform());
+    set.velocity[i] = Vec2(2.0 + uniform(), 0.5 * uniform());
+  }
+  std::vector<std::uint8_t> active(set.size(), 1);
+  const auto neighbours = neighboursOf(set);
+  auto shifted = set;
+  const auto stats = method::ParticleShifting(lindSettings()).apply(shifted, neighbours, active, dx, dt);
+  ASSERT_GT(stats.shifted, set.size() / 2);  // the disorder is shifted
+  const double reach = lindSettings().support * dx;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    Vec2 low = set.velocity[i], high = set.velocity[i];
+    for (const std::int32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j)
+      if ((set.position[*j] - set.position[i]).norm() < reach) {
+        low = low.cwiseMin(set.velocity[*j]);
+        high = high.cwiseMax(set.velocity[*j]);
+      }
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_GE(shifted.velocity[i][c], low[c] - 1e-12) << i;
+      EXPECT_LE(shifted.velocity[i][c], high[c] + 1e-12) << i;
+    }
+  }
 }
