@@ -25,6 +25,18 @@ double kernelScale(double radius) { return 60.0 / (7.0 * 3.14159265358979323846 
 
 Vec2 withoutComponent(const Vec2& v, const Vec2& direction) { return v - v.dot(direction) * direction; }
 
+/// Calls visit(j) for every fluid neighbour j != i of particle i closer than `reach` [m].
+template <class Visit>
+void forFluidNeighbours(const particles::ParticleSet& set, const particles::NeighbourList& neighbours,
+                        std::size_t i, double reach, Visit&& visit) {
+  const double reach2 = reach * reach;
+  for (const std::int32_t* jp = neighbours.begin(i); jp != neighbours.end(i); ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    if (j != i && particles::isFluid(set.kind[j]) && (set.position[j] - set.position[i]).squaredNorm() < reach2)
+      visit(j);
+  }
+}
+
 }  // namespace
 
 void ParticleShifting::concentrationGradients(const particles::ParticleSet& set,
@@ -76,14 +88,8 @@ void ParticleShifting::surfaceNormals(const particles::ParticleSet& set,
 
 bool ParticleShifting::isSpray(const particles::ParticleSet& set, const particles::NeighbourList& neighbours,
                                std::size_t i, double dx) const {
-  const double reach2 = std::pow(settings_.support * dx, 2);
   int fluid = 0;
-  for (const std::int32_t* jp = neighbours.begin(i); jp != neighbours.end(i) && fluid < settings_.minNeighbours;
-       ++jp) {
-    const auto j = static_cast<std::size_t>(*jp);
-    const double d2 = (set.position[j] - set.position[i]).squaredNorm();
-    fluid += j != i && particles::isFluid(set.kind[j]) && d2 < reach2 ? 1 : 0;
-  }
+  forFluidNeighbours(set, neighbours, i, settings_.support * dx, [&fluid](std::size_t) { ++fluid; });
   return fluid < settings_.minNeighbours;
 }
 
@@ -109,14 +115,11 @@ Vec2 ParticleShifting::shiftOf(const particles::ParticleSet& set, const particle
 
 Vec2 ParticleShifting::boundedChange(const particles::ParticleSet& set, const particles::NeighbourList& neighbours,
                                      std::size_t i, double dx, const Vec2& change) const {
-  const double reach2 = std::pow(settings_.support * dx, 2);
   Vec2 low = set.velocity[i], high = set.velocity[i];
-  for (const std::int32_t* jp = neighbours.begin(i); jp != neighbours.end(i); ++jp) {
-    const auto j = static_cast<std::size_t>(*jp);
-    if (!particles::isFluid(set.kind[j]) || (set.position[j] - set.position[i]).squaredNorm() >= reach2) continue;
+  forFluidNeighbours(set, neighbours, i, settings_.support * dx, [&](std::size_t j) {
     low = low.cwiseMin(set.velocity[j]);
     high = high.cwiseMax(set.velocity[j]);
-  }
+  });
   return (set.velocity[i] + change).cwiseMax(low).cwiseMin(high) - set.velocity[i];
 }
 
