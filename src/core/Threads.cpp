@@ -14,6 +14,16 @@ int threadCount() {
 #endif
 }
 
+int setThreadCount(int count) {
+  const int previous = threadCount();
+#ifdef _OPENMP
+  omp_set_num_threads(count < 1 ? 1 : count);
+#else
+  (void)count;
+#endif
+  return previous;
+}
+
 SingleThreadedScope::SingleThreadedScope() : previous_(threadCount()) {
 #ifdef _OPENMP
   omp_set_num_threads(1);

@@ -32,11 +32,28 @@
 // factorisation. With a fresh LU, solve() is the plain direct solve. The result of a GMRES solve differs from the direct
 // one by about cond(A) * tolerance (relative). Note: UMFPACK's solve with refinement off, and KLU's,
 // use only their own factors, not the arrays of the matrix they factorised, which may be gone.
+//
+// Background factorisation (backgroundFactorisation, the default with reuse). UMFPACK's LU is serial:
+// on the steps that factorised, the other cores waited (solitary-wave template, 2 threads: 77 ms of
+// analysis, numeric LU and copy of the factors against 32 ms for the rest of a step). So a compute()
+// whose kept LU is due for renewal (the age or the iterations above), and that still has one of the
+// same size, keeps serving with it and starts the factorisation of a copy of its matrix on a
+// std::thread; this thread's OpenMP regions run on one thread fewer until the next compute() (or a
+// solve() whose GMRES fails: that LU is then this very matrix's), which waits for it and adopts it:
+// the LU of the previous matrix, serving the new one. The points where an LU is started and adopted
+// depend only on the sequence of calls, not on timing, so results are the same from run to run (and
+// a restart, whose first compute() has no LU and factorises at once, repeats as without it, given
+// startAfresh() at the write). No LU yet, a new size, or startAfresh(): the factorisation is done in
+// place, as without it. Measured on the solitary-wave template (2 threads, 11 s, reuseIterations 10):
+// 2.24 us/particle-step against 2.45 (benchmarks/README.md).
 #include <Eigen/KLUSupport>
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "core/Error.hpp"
@@ -175,6 +192,7 @@ class UmfPackBackend {
     lu_.approximateSolve(v, z);
     return true;
   }
+  void prepareForPreconditioning() { lu_.prepareApproximateSolves(); }
   std::string failure() const { return lu_.failure(); }
   bool outOfMemory() const { return lu_.outOfMemory(); }
 
@@ -199,6 +217,7 @@ class KluBackend {
     return lu_.info() == Eigen::Success;
   }
   bool precondition(const double* v, double* z) { return solve(v, z); }
+  void prepareForPreconditioning() {}
   std::string failure() const {
     switch (lu_.kluCommon().status) {
       case KLU_SINGULAR: return "the matrix is singular";
@@ -213,22 +232,61 @@ class KluBackend {
   Eigen::KLU<SparseMatrix> lu_;
 };
 
+/// An LU backend with the sparsity pattern of its last symbolic analysis. factorise() never throws,
+/// so it may run on a thread of its own (DirectSolver's background factorisation).
+template <class LuBackend>
+struct AnalysedLu {
+  enum class Outcome { Factorised, AnalysisFailed, FactorisationFailed };
+
+  /// Analyses M if its pattern differs from the last analysed one, then factorises M.
+  Outcome factorise(const SparseMatrix& M) {
+    const SingleThreadedScope serialBlas;  // small fronts: a threaded BLAS only adds overhead
+    analysed = false;
+    if (!pattern.matches(M)) {
+      pattern.clear();
+      analysed = true;
+      if (!lu.analyse(M)) return Outcome::AnalysisFailed;
+      pattern.assign(M);
+    }
+    return lu.factorise(M) ? Outcome::Factorised : Outcome::FactorisationFailed;
+  }
+
+  LuBackend lu;
+  SparsityPattern pattern;  ///< of the matrix of the last analysis
+  bool analysed = false;    ///< the last factorise() analysed its matrix
+};
+
 /// Direct sparse LU solver (UmfPackBackend or KluBackend), optionally keeping its LU for later
-/// matrices as a GMRES preconditioner (file comment).
+/// matrices as a GMRES preconditioner and renewing it on a thread of its own (file comment).
 template <class LuBackend>
 class DirectSolver final : public LinearSolver {
+  using Lu = AnalysedLu<LuBackend>;
+
  public:
   DirectSolver(const LinearSolverConfig& config, std::string solverName)
-      : name_(std::move(solverName)), kept_(config), tolerance_(config.tolerance) {}
+      : name_(std::move(solverName)),
+        kept_(config),
+        tolerance_(config.tolerance),
+        background_(config.reuseFactorisation > 0 && config.backgroundFactorisation) {}
+  ~DirectSolver() override { dropBackgroundLu(); }
+  DirectSolver(const DirectSolver&) = delete;
+  DirectSolver& operator=(const DirectSolver&) = delete;
 
   void compute(const SparseMatrix& A) override {
     matrix_ = nullptr;
     assembled_ = nullptr;
     requireSquare(A, name_);
     const SparseMatrix& M = compressedView(A, storage_);
+    adoptBackgroundLu();
     if (kept_.mayServe(M.rows())) {
       kept_.serve();
       matrix_ = &M;
+      return;
+    }
+    if (mayRenewInBackground(M.rows())) {
+      kept_.serve();
+      matrix_ = &M;
+      startBackgroundLu(M);
       return;
     }
     factorise(M);
@@ -237,13 +295,16 @@ class DirectSolver final : public LinearSolver {
   /// As compute(A.csc()), but a step that keeps the LU runs GMRES on A's rows in place: the
   /// column-major form is built only when a factorisation needs it.
   void computeAssembled(const AssembledMatrix& A) override {
-    if (!kept_.mayServe(A.rows())) {
+    adoptBackgroundLu();
+    if (!kept_.mayServe(A.rows()) && !mayRenewInBackground(A.rows())) {
       compute(A.csc());
       return;
     }
+    const bool renew = !kept_.mayServe(A.rows());
     matrix_ = nullptr;
     kept_.serve();
     assembled_ = &A;
+    if (renew) startBackgroundLu(compressedView(A.csc(), storage_));
   }
 
   using LinearSolver::solve;
@@ -260,8 +321,10 @@ class DirectSolver final : public LinearSolver {
   std::string name() const override { return name_; }
 
   void startAfresh() override {
-    kept_.renewNext();  // a kept LU serves no later matrix
-    pattern_.clear();         // and the next factorisation analyses its pattern, as a new solver's does
+    dropBackgroundLu();
+    kept_.discard();      // no kept LU serves a later matrix: the next compute() factorises its own
+    lu_->pattern.clear();  // after analysing its pattern, as a new solver's does
+    spare_->pattern.clear();
   }
 
  private:
@@ -273,21 +336,79 @@ class DirectSolver final : public LinearSolver {
 
   /// Analyses M if its pattern is new, factorises it, and makes it the current matrix.
   void factorise(const SparseMatrix& M) {
-    matrix_ = nullptr;
+    matrix_ = nullptr;  // until it succeeds: no solve after a failure
+    assembled_ = nullptr;
     kept_.discard();
-    const SingleThreadedScope serialBlas;  // small fronts: a threaded BLAS only adds overhead
-    if (!pattern_.matches(M)) analyse(M);
-    const bool factorised = lu_.factorise(M);
-    ++factorisationCount_;
-    if (!factorised) {
-      if (lu_.outOfMemory())
-        throw NumericalError(name_ + ": the LU factorisation of the " + std::to_string(M.rows()) +
-                             "-row pressure matrix failed: " + lu_.failure() +
-                             "; pressureSolver BoomerAMG needs about a quarter of the memory");
-      throw NumericalError(singularMessage(name_, "LU factorisation failed: " + lu_.failure()));
-    }
+    const typename Lu::Outcome outcome = lu_->factorise(M);
+    countFactorisation(*lu_);
+    throwIfFailed(outcome, *lu_, M.rows());
     kept_.made(M.rows());
     matrix_ = &M;
+  }
+
+  void countFactorisation(const Lu& lu) {
+    ++factorisationCount_;
+    if (lu.analysed) ++analysisCount_;
+  }
+
+  void throwIfFailed(typename Lu::Outcome outcome, const Lu& lu, Eigen::Index rows) const {
+    if (outcome == Lu::Outcome::Factorised) return;
+    if (outcome == Lu::Outcome::AnalysisFailed)
+      throw NumericalError(singularMessage(name_, "symbolic analysis failed"));
+    if (lu.lu.outOfMemory())
+      throw NumericalError(name_ + ": the LU factorisation of the " + std::to_string(rows) +
+                           "-row pressure matrix failed: " + lu.lu.failure() +
+                           "; pressureSolver BoomerAMG needs about a quarter of the memory");
+    throw NumericalError(singularMessage(name_, "LU factorisation failed: " + lu.lu.failure()));
+  }
+
+  /// A kept LU that is due for renewal may serve one more matrix while that matrix is factorised
+  /// on a thread of its own (backgroundFactorisation).
+  bool mayRenewInBackground(Eigen::Index rows) const { return background_ && kept_.holds(rows); }
+
+  /// Starts the analysis (if its pattern is new) and factorisation of a copy of M on a thread of its
+  /// own; the OpenMP regions of this thread run on one thread fewer meanwhile (that core is the
+  /// factorisation's). adoptBackgroundLu() waits for it.
+  void startBackgroundLu(const SparseMatrix& M) {
+    spareMatrix_ = M;  // the caller's arrays are re-assembled before the factorisation is adopted
+    spareRows_ = M.rows();
+    spareFailure_ = nullptr;
+    threadsBefore_ = setThreadCount(threadCount() - 1);
+    worker_ = std::thread([this] {
+      try {
+        spareOutcome_ = spare_->factorise(spareMatrix_);
+        if (spareOutcome_ == Lu::Outcome::Factorised) spare_->lu.prepareForPreconditioning();
+      } catch (...) {
+        spareFailure_ = std::current_exception();
+      }
+    });
+  }
+
+  /// Waits for a background factorisation, if one runs, and makes its LU (of the matrix it was given)
+  /// the kept one, serving the next matrices; throws as factorise() when it failed.
+  void adoptBackgroundLu() {
+    if (!finishBackgroundLu()) return;
+    std::swap(lu_, spare_);
+    kept_.discard();
+    if (spareFailure_ || spareOutcome_ != Lu::Outcome::Factorised) {
+      matrix_ = nullptr;  // no solve before the next compute(), as after a failed factorise()
+      assembled_ = nullptr;
+      if (spareFailure_) std::rethrow_exception(spareFailure_);
+      throwIfFailed(spareOutcome_, *lu_, spareRows_);
+    }
+    kept_.made(spareRows_);
+  }
+
+  /// Waits for a background factorisation, if one runs, and forgets it.
+  void dropBackgroundLu() { finishBackgroundLu(); }
+
+  /// Waits for a background factorisation and counts it; false when none was running.
+  bool finishBackgroundLu() {
+    if (!worker_.joinable()) return false;
+    worker_.join();
+    setThreadCount(threadsBefore_);
+    countFactorisation(*spare_);
+    return true;
   }
 
   /// One LU solve of the current matrix, checked by its residual.
@@ -296,7 +417,7 @@ class DirectSolver final : public LinearSolver {
     bool solved = false;
     {
       const SingleThreadedScope serialBlas;
-      solved = lu_.solve(b.data(), x.data());
+      solved = lu_->lu.solve(b.data(), x.data());
     }
     if (!solved) throw NumericalError(name_ + ": the triangular solves failed");
     SolveStats stats;
@@ -312,7 +433,7 @@ class DirectSolver final : public LinearSolver {
   }
 
   /// GMRES on the current matrix preconditioned with the kept LU, warm-started from x; on failure
-  /// the current matrix is factorised and solved directly.
+  /// the current matrix is factorised (or its background factorisation awaited) and solved directly.
   SolveStats laggedSolve(const Vector& b, Vector& x, const SolveTarget& target) {
     if (assembled_ != nullptr && matrix_ == nullptr) return laggedSolve(assembled_->csr(), b, x, target);
     return laggedSolve(*matrix_, b, x, target);
@@ -332,7 +453,7 @@ class DirectSolver final : public LinearSolver {
       bool luFailed = false;
       auto precondition = [&](const auto& v, auto z) {  // columns of the GMRES work arrays
         const SingleThreadedScope serialBlas;
-        if (!lu_.precondition(v.data(), z.data())) luFailed = true;
+        if (!lu_->lu.precondition(v.data(), z.data())) luFailed = true;
       };
       while (stats.relativeResidual > stop && stats.iterations < limit && !luFailed) {
         const int cycleIterations = gmres_.cycle(A, x, stop * scale, limit - stats.iterations, precondition);
@@ -348,25 +469,20 @@ class DirectSolver final : public LinearSolver {
     }
     // Not converged: the kept LU no longer fits this matrix (or the matrix is singular).
     const int gmresIterations = stats.iterations;
-    factorise(currentMatrix());
+    if (worker_.joinable()) {  // the LU being made is this matrix's own
+      currentMatrix();
+      adoptBackgroundLu();
+    } else {
+      factorise(currentMatrix());
+    }
     stats = directSolve(b, x);
     stats.iterations += gmresIterations;
     return stats;
   }
 
-  void analyse(const SparseMatrix& M) {
-    pattern_.clear();
-    const bool analysed = lu_.analyse(M);
-    ++analysisCount_;
-    if (!analysed) {
-      throw NumericalError(singularMessage(name_, "symbolic analysis failed"));
-    }
-    pattern_.assign(M);
-  }
-
   std::string name_;
-  LuBackend lu_;
-  SparsityPattern pattern_;  ///< of the last analysed matrix (that of the LU, not of matrix_)
+  std::unique_ptr<Lu> lu_ = std::make_unique<Lu>();     ///< the LU solves and GMRES use
+  std::unique_ptr<Lu> spare_ = std::make_unique<Lu>();  ///< the one a background factorisation makes
   SparseMatrix storage_;
   const SparseMatrix* matrix_ = nullptr;  ///< the matrix of the last compute(), column-major
   /// The assembled matrix of the last computeAssembled() that kept the LU (matrix_ then null until
@@ -376,6 +492,16 @@ class DirectSolver final : public LinearSolver {
   KeptSetUp kept_;          ///< whether lu_ may serve the next matrix, and whether it is *matrix_'s
   const double tolerance_;  ///< relative residual of the GMRES solves
   RightPreconditionedGmres gmres_;
+
+  // The background factorisation (backgroundFactorisation): a thread factorising spareMatrix_ into
+  // spare_ while lu_ serves the matrix it was copied from.
+  const bool background_;
+  std::thread worker_;
+  SparseMatrix spareMatrix_;
+  Eigen::Index spareRows_ = 0;
+  typename Lu::Outcome spareOutcome_ = Lu::Outcome::Factorised;
+  std::exception_ptr spareFailure_;
+  int threadsBefore_ = 1;  ///< this thread's OpenMP thread count before the worker started
 };
 
 }  // namespace

@@ -42,6 +42,9 @@ struct LinearSolverConfig {
   /// a solve with a kept LU or hierarchy that needs more iterations than this makes the next
   /// compute() start afresh; such a solve may take at most max(2 reuseIterations, 10) iterations
   int reuseIterations = 5;
+  /// UMFPACK and KLU with reuseFactorisation: a kept LU due for renewal serves one more matrix while
+  /// that matrix is factorised on a thread of its own, whose LU then serves from the next compute()
+  bool backgroundFactorisation = true;
 };
 
 /// Statistics of the last solve, logged every step.

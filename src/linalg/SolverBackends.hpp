@@ -54,6 +54,8 @@ class KeptSetUp {
   void laggedSolveTook(int iterations) {
     if (iterations > reuseIterations_) renewNext_ = true;
   }
+  /// True when a set-up of a rows x rows matrix exists (whether or not it may serve the next one).
+  bool holds(Eigen::Index rows) const { return valid_ && rows == rows_; }
   /// True when the set-up serves a later matrix than the one it was made for.
   bool lagging() const { return age_ > 0; }
   int laggedIterationLimit() const { return laggedIterationLimit_; }

@@ -183,6 +183,10 @@ void UmfPackLu::copyFactors() {
   factorsCopied_ = true;
 }
 
+void UmfPackLu::prepareApproximateSolves() {
+  if (numeric_ != nullptr && !factorsCopied_) copyFactors();
+}
+
 void UmfPackLu::approximateSolve(const double* b, double* x) {
   if (!factorsCopied_) copyFactors();
   double* y = workspace_.data();

@@ -11,9 +11,10 @@
 // transposed once):
 //   t = P R^-1 b,  L y = t (forward),  U z = y (backward),  x = Q z.
 // The copy keeps the off-diagonal entries in single precision (8 bytes per entry of L and U with
-// their indices, against UMFPACK's 12) next to UMFPACK's own factors; it is taken on the first
-// approximateSolve() after a factorisation, so a solver that factorises for every solve never pays it. Iterative refinement is off (Control[UMFPACK_IRSTEP] = 0): the callers check
-// every residual themselves. Dimensionless: x has the units of b over those of A.
+// their indices, against UMFPACK's 12) next to UMFPACK's own factors; it is taken by
+// prepareApproximateSolves() or on the first approximateSolve() after a factorisation, so a solver that
+// factorises for every solve never pays it. Iterative refinement is off (Control[UMFPACK_IRSTEP] = 0):
+// the callers check every residual themselves. Dimensionless: x has the units of b over those of A.
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ class UmfPackLu {
   /// x ~ A^-1 b by sweeps over the single-precision copy of the factors (copied on the first call
   /// after factorise()); its error relative to solve() is of the order of cond(A) 1e-7.
   void approximateSolve(const double* b, double* x);
+  /// Takes the copy of the factors approximateSolve() sweeps over now (no-op when taken or when there
+  /// is no factorisation), e.g. on the thread that factorised.
+  void prepareApproximateSolves();
   /// Why the last analyse(), factorise() or solve() failed, in words ("" after a success).
   std::string failure() const;
   /// True when that failure was UMFPACK running out of memory (not a singular matrix).

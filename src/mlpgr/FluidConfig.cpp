@@ -163,6 +163,11 @@ const io::DictSchema& mlpgrSolutionSchema() {
                       "reuseIterations, 10) iterations, then a fresh one at once). BoomerAMG needs 10-25 "
                       "iterations with a fresh hierarchy: set this above that",
                       1, 1000),
+       io::boolKey("backgroundFactorisation", "yes",
+                   "UMFPACK and KLU with reuseFactorisation: the step whose kept LU is due for renewal is "
+                   "still solved with it while its own matrix is factorised on a thread of its own (the "
+                   "step's other work runs on one thread fewer meanwhile); that LU serves from the next "
+                   "step. no: that step factorises first and solves directly"),
        io::scalarKey("maxRelativeResidual", "1e-6", "-",
                      "A pressure solve with a larger residual stops the run", 0.0, 1.0, true),
        io::typedKey("coupling", io::KeyType::Dict, "{}", "",
@@ -242,6 +247,7 @@ SolutionSettings readSolution(const io::Dictionary& dict, io::Diagnostics& diagn
   s.solver.gmresRestart = static_cast<int>(r.integer("gmresRestart"));
   s.solver.reuseFactorisation = static_cast<int>(r.integer("reuseFactorisation"));
   s.solver.reuseIterations = static_cast<int>(r.integer("reuseIterations"));
+  s.solver.backgroundFactorisation = r.flag("backgroundFactorisation");
   s.solver.amgKrylov = linalg::amgKrylovFromWord(r.word("krylovSolver"));
   if (const std::string why = linalg::amgKrylovProblem(s.solver); !why.empty()) {
     r.error("krylovSolver", why);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
 #include "linalg/AssembledMatrix.hpp"
 #include "linalg/SolverBackends.hpp"
 #include "TestVectors.hpp"
@@ -375,9 +376,79 @@ std::vector<int> setUpCountsOverSevenComputes(LinearSolver& solver, double bound
 }
 
 TEST_P(DirectBackend, AFactorisationServesAtMostReuseFactorisationLaterComputes) {
-  auto solver = makeLinearSolver(reuseConfig(GetParam(), 2));
+  LinearSolverConfig config = reuseConfig(GetParam(), 2);
+  config.backgroundFactorisation = false;
+  auto solver = makeLinearSolver(config);
   Vector x;
   EXPECT_EQ(setUpCountsOverSevenComputes(*solver, 1e-8, x), (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
+}
+
+// backgroundFactorisation (the default): the compute() whose LU is due (the 4th and the 7th) is
+// still solved with the kept one while its own matrix is factorised on another thread; that LU is
+// counted and serves from the next compute(): factorisations counted at calls 1 and 5, each answer
+// to 1e-8 of a fresh LU (the solve of call 4 is a GMRES one with the LU of call 1). Meanwhile this
+// thread's OpenMP regions run on one thread fewer (that core is the factorisation's), and the count
+// is restored when the LU is adopted, or when the solver goes.
+TEST_P(DirectBackend, ABackgroundFactorisationServesFromTheNextCompute) {
+  const int threads = threadCount();
+  {
+    auto solver = makeLinearSolver(reuseConfig(GetParam(), 2));
+    Vector x;
+    EXPECT_EQ(setUpCountsOverSevenComputes(*solver, 1e-8, x), (std::vector<int>{1, 1, 1, 1, 2, 2, 2}));
+    EXPECT_EQ(threadCount(), std::max(1, threads - 1));  // the 7th call's factorisation is running
+  }
+  EXPECT_EQ(threadCount(), threads);
+}
+
+// A singular matrix met by a background factorisation: GMRES with the kept LU cannot reach the
+// tolerance (row 37 is zero, b is not), so solve() waits for that factorisation, which reports the
+// singular matrix exactly as without reuse; a solve after that error must not return a stale solution.
+TEST_P(DirectBackend, ABackgroundFactorisationOfASingularMatrixIsReported) {
+  const int threads = threadCount();
+  const SparseMatrix good = convectionDiffusion(10);
+  SparseMatrix zeroRow = good;
+  zeroRow.prune([](Eigen::Index row, Eigen::Index, double) { return row != 37; });
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 1));
+  const Vector b = Vector::Ones(good.rows());
+  Vector x;
+  solver->compute(good);
+  solver->solve(b, x);
+  const SparseMatrix near = perturbed(good, 1e-6, 2u);
+  solver->compute(near);  // served by the kept LU, which is then due
+  solver->solve(b, x);
+  try {
+    solver->compute(zeroRow);  // factorised in the background
+    solver->solve(b, x);
+    FAIL() << solver->name() << " returned a solution of a singular system";
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("pressure matrix is singular"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(solver->solve(b, x), NumericalError);
+  EXPECT_EQ(threadCount(), threads);
+}
+
+// startAfresh() (every write) while a background factorisation runs: it is waited for and dropped,
+// and the next compute() factorises its own matrix and solves it directly (1 iteration), as the first
+// step of a restarted run does.
+TEST_P(DirectBackend, StartAfreshDropsARunningBackgroundFactorisation) {
+  const int threads = threadCount();
+  const SparseMatrix A = convectionDiffusion(20);
+  const SparseMatrix near = perturbed(A, 1e-6, 3u);
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 1));
+  Vector x;
+  solver->compute(A);
+  solver->solve(A * exactSolution(A.rows()), x);
+  solver->compute(near);
+  solver->solve(near * exactSolution(A.rows()), x);
+  solver->compute(near);  // starts the background factorisation
+  solver->startAfresh();
+  EXPECT_EQ(threadCount(), threads);
+  solver->compute(near);
+  const Vector b = near * exactSolution(A.rows(), 1.0);
+  const SolveStats stats = solver->solve(b, x);
+  EXPECT_EQ(stats.iterations, 1);
+  EXPECT_EQ(solver->factorisationCount(), 3);  // the dropped one included
+  EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), near, b)), 1e-8);
 }
 
 // An abrupt change (diagonal times 10: A_old^-1 A is far from the identity) makes GMRES with the kept
@@ -923,6 +994,26 @@ TEST_P(DirectBackend, AKeptFactorisationServesAssembledMatricesThroughTheirRows)
   } catch (const NumericalError& error) {
     EXPECT_NE(std::string(error.what()).find("pressure matrix is singular"), std::string::npos) << error.what();
   }
+}
+
+// The same through assembled rows (the fluid solver's path): the factorisation started by a compute()
+// of assembled rows works on a copy of their column-major form, since the rows are assembled anew
+// before the LU is adopted (here: overwritten by the next matrix at once).
+TEST_P(DirectBackend, ABackgroundFactorisationOfAssembledRowsWorksOnACopy) {
+  const SparseMatrix A = convectionDiffusion(20);
+  auto solver = makeLinearSolver(reuseConfig(GetParam(), 1));
+  AssembledMatrix M;
+  Vector x;
+  for (int k = 0; k < 6; ++k) {
+    const SparseMatrix drifted = perturbed(A, 1e-4, 41u + static_cast<unsigned>(k));
+    assembleRows(drifted, M);
+    solver->compute(M);
+    const Vector b = drifted * exactSolution(drifted.rows(), 0.2 * k);
+    EXPECT_TRUE(solver->solve(b, x).converged);
+    EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), drifted, b)), 1e-8) << "matrix " << k;
+    assembleRows(A, M);  // the caller's rows change under a running factorisation
+  }
+  EXPECT_EQ(solver->factorisationCount(), 3);  // calls 1, 3 (adopted at 4) and 5 (adopted at 6)
 }
 
 // ---- BoomerAMG with either Krylov method ----
