@@ -44,8 +44,8 @@
 // depend only on the sequence of calls, not on timing, so results are the same from run to run (and
 // a restart, whose first compute() has no LU and factorises at once, repeats as without it, given
 // startAfresh() at the write). No LU yet, a new size, or startAfresh(): the factorisation is done in
-// place, as without it. Measured on the solitary-wave template (2 threads, 11 s, reuseIterations 10):
-// 2.24 us/particle-step against 2.45 (benchmarks/README.md).
+// place, as without it. Measured on the solitary-wave template (2 threads, 11 s, tolerance 1e-6,
+// medians of 3): 2.31 us/particle-step with reuseIterations 10 against 2.45 in place with 8 (README).
 #include <Eigen/KLUSupport>
 #include <algorithm>
 #include <cmath>
