@@ -315,6 +315,7 @@ class DirectSolver final : public LinearSolver {
       requireComputed(matrix_, b, name_);
     SolveStats stats = kept_.lagging() ? laggedSolve(b, x, target) : directSolve(b, x);
     stats.factorisations = factorisationCount_;
+    stats.factorisingInBackground = worker_.joinable();
     return stats;
   }
 

@@ -56,6 +56,9 @@ struct SolveStats {
   /// (factorisationCount(); with reuseFactorisation it shows which steps refactorised); BoomerAMG:
   /// its hierarchy set-ups; others: 0
   int factorisations = 0;
+  /// UMFPACK and KLU with backgroundFactorisation: an LU of this matrix is being made on another
+  /// thread (not counted in `factorisations` until the next compute() adopts it)
+  bool factorisingInBackground = false;
 };
 
 /// What a solve must reach besides the configured tolerance. With relTol > 0 a solve that iterates

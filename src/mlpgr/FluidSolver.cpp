@@ -640,6 +640,7 @@ std::vector<std::string> FluidSolver::stepReport() const {
     l2 << (config_.solution.solver.kind == linalg::SolverKind::BoomerAmg ? ", AMG set-ups so far "
                                                                           : ", LU factorisations so far ")
        << stats_.solve.factorisations;
+  if (stats_.solve.factorisingInBackground) l2 << ", one more in the background";
   return {l1.str(), l2.str()};
 }
 

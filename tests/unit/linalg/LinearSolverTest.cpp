@@ -1004,16 +1004,20 @@ TEST_P(DirectBackend, ABackgroundFactorisationOfAssembledRowsWorksOnACopy) {
   auto solver = makeLinearSolver(reuseConfig(GetParam(), 1));
   AssembledMatrix M;
   Vector x;
+  std::vector<bool> inBackground;  // what the log says of each step
   for (int k = 0; k < 6; ++k) {
     const SparseMatrix drifted = perturbed(A, 1e-4, 41u + static_cast<unsigned>(k));
     assembleRows(drifted, M);
     solver->compute(M);
     const Vector b = drifted * exactSolution(drifted.rows(), 0.2 * k);
-    EXPECT_TRUE(solver->solve(b, x).converged);
+    const SolveStats stats = solver->solve(b, x);
+    EXPECT_TRUE(stats.converged);
+    inBackground.push_back(stats.factorisingInBackground);
     EXPECT_LT(relativeError(x, freshDirectSolution(GetParam(), drifted, b)), 1e-8) << "matrix " << k;
     assembleRows(A, M);  // the caller's rows change under a running factorisation
   }
   EXPECT_EQ(solver->factorisationCount(), 3);  // calls 1, 3 (adopted at 4) and 5 (adopted at 6)
+  EXPECT_EQ(inBackground, (std::vector<bool>{false, false, true, false, true, false}));
 }
 
 // ---- BoomerAMG with either Krylov method ----
