@@ -3,6 +3,7 @@
 #include <umfpack.h>
 
 #include <algorithm>
+#include <mutex>
 #include <string>
 
 #include "core/Error.hpp"
@@ -10,6 +11,19 @@
 namespace mlpgr::linalg::detail {
 
 static_assert(UMFPACK_CONTROL == UmfPackLu::kControlEntries, "the size of UMFPACK's Control array changed");
+
+namespace {
+
+/// UMFPACK's numeric factorisation and solve call the BLAS (dgemm, dtrsv, ...). Debian's OpenMP build
+/// of OpenBLAS hands out its work buffers from one pool without a lock for callers outside one OpenMP
+/// team (valgrind --tool=helgrind: races in blas_memory_alloc when a background factorisation,
+/// DirectSolvers.cpp, and another solver's factorisation ran at once). So those calls take turns.
+std::mutex& blasCalls() {
+  static std::mutex calls;
+  return calls;
+}
+
+}  // namespace
 
 UmfPackLu::UmfPackLu() {
   umfpack_di_defaults(control_);
@@ -48,6 +62,7 @@ bool UmfPackLu::analyse(const SparseMatrix& A) {
 bool UmfPackLu::factorise(const SparseMatrix& A) {
   freeNumeric();
   if (symbolic_ == nullptr || A.rows() != n_) return false;
+  const std::lock_guard<std::mutex> turn(blasCalls());
   status_ =
       umfpack_di_numeric(A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), symbolic_, &numeric_, control_, nullptr);
   if (status_ != UMFPACK_OK) {  // UMFPACK_WARNING_singular_matrix included
@@ -62,6 +77,7 @@ bool UmfPackLu::solve(const double* b, double* x) {
   solveIndexWork_.resize(static_cast<std::size_t>(n_));
   solveWork_.resize(5 * static_cast<std::size_t>(n_));
   // Iterative refinement is off, so UMFPACK reads neither A's arrays nor needs them (umfpack_solve.h).
+  const std::lock_guard<std::mutex> turn(blasCalls());
   status_ = umfpack_di_wsolve(UMFPACK_A, nullptr, nullptr, nullptr, x, b, numeric_, control_, nullptr,
                               solveIndexWork_.data(), solveWork_.data());
   return status_ == UMFPACK_OK;

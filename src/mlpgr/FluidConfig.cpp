@@ -166,8 +166,9 @@ const io::DictSchema& mlpgrSolutionSchema() {
        io::boolKey("backgroundFactorisation", "yes",
                    "UMFPACK and KLU with reuseFactorisation: the step whose kept LU is due for renewal is "
                    "still solved with it while its own matrix is factorised on a thread of its own (the "
-                   "step's other work runs on one thread fewer meanwhile); that LU serves from the next "
-                   "step. no: that step factorises first and solves directly"),
+                   "step's other work runs on one thread fewer meanwhile, or, with one thread, beside it on "
+                   "another core); that LU serves from the next step. no: that step factorises first and "
+                   "solves directly"),
        io::scalarKey("maxRelativeResidual", "1e-6", "-",
                      "A pressure solve with a larger residual stops the run", 0.0, 1.0, true),
        io::typedKey("coupling", io::KeyType::Dict, "{}", "",
