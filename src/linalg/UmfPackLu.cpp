@@ -14,10 +14,12 @@ static_assert(UMFPACK_CONTROL == UmfPackLu::kControlEntries, "the size of UMFPAC
 
 namespace {
 
-/// UMFPACK's numeric factorisation and solve call the BLAS (dgemm, dtrsv, ...). Debian's OpenMP build
-/// of OpenBLAS hands out its work buffers from one pool without a lock for callers outside one OpenMP
-/// team (valgrind --tool=helgrind: races in blas_memory_alloc when a background factorisation,
-/// DirectSolvers.cpp, and another solver's factorisation ran at once). So those calls take turns.
+/// UMFPACK's numeric factorisation and solve call the BLAS (dgemm, dtrsv, ...), and Debian's OpenMP
+/// build of OpenBLAS hands out its work buffers from one pool: valgrind --tool=helgrind reports races
+/// on it (blas_memory_alloc, no lock held) when a background factorisation (DirectSolvers.cpp) and
+/// another solver's factorisation run at once. OpenBLAS documents its OpenMP build for callers inside
+/// one OpenMP team, so whether or not the pool is guarded in a way helgrind cannot see, those calls
+/// take turns here (no contention in a run: only the background thread factorises meanwhile).
 std::mutex& blasCalls() {
   static std::mutex calls;
   return calls;
