@@ -10,7 +10,7 @@
 //        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0] [depth=1]
 // reuseFactorisation N > 0 (UMFPACK, KLU; key of system/mlpgrSolution) lets an LU serve up to N later
 // steps as the preconditioner of GMRES; the environment variable MLPGR_REUSE_ITERATIONS sets
-// reuseIterations (default 5). Both modes then print the numeric factorisations of the timed steps
+// reuseIterations (default 5) and MLPGR_BACKGROUND_FACTORISATION=no turns backgroundFactorisation off. Both modes then print the numeric factorisations of the timed steps
 // (the breakdown mode also counts the warm-up step's).
 // The scaling mode runs the same tank at about N1, N2, ... particles (dx = sqrt(40 m^2 / N),
 // dt = dx / (5 m/s); with depth D [m] the tank is D deep and 40 m^2 / D long), each
@@ -108,6 +108,8 @@ method::FluidConfig makeConfig(const std::string& solverWord, const std::string&
   config.solution.solver.reuseFactorisation = reuseFactorisation;
   if (const char* iterations = std::getenv("MLPGR_REUSE_ITERATIONS"))
     config.solution.solver.reuseIterations = std::atoi(iterations);
+  if (const char* background = std::getenv("MLPGR_BACKGROUND_FACTORISATION"))
+    config.solution.solver.backgroundFactorisation = std::string(background) != "no";
   if (basis != "linear" && basis != "quadratic")
     throw InputError("basis '" + basis + "' is not a valid choice; expected one of linear, quadratic");
   if (basis == "quadratic") {

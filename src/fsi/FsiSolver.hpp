@@ -33,6 +33,7 @@ class FsiSolver : public solvers::SolverModule {
   double particleSpacing() const override { return fluid_.particleSpacing(); }
   bool multigridPressureSolver() const override { return fluid_.multigridPressureSolver(); }
   bool reusesFactorisation() const override { return fluid_.reusesFactorisation(); }
+  bool factorisesInBackground() const override { return fluid_.factorisesInBackground(); }
   std::size_t coupledStructureCount() const override { return plates_.size(); }
 
   const method::FluidSolver& fluid() const { return fluid_; }

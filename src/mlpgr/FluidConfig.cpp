@@ -167,8 +167,9 @@ const io::DictSchema& mlpgrSolutionSchema() {
                    "UMFPACK and KLU with reuseFactorisation: the step whose kept LU is due for renewal is "
                    "still solved with it while its own matrix is factorised on a thread of its own (the "
                    "step's other work runs on one thread fewer meanwhile, or, with one thread, beside it on "
-                   "another core); that LU serves from the next step. no: that step factorises first and "
-                   "solves directly"),
+                   "another core); that LU serves from the next step. The old LU is held meanwhile: peak "
+                   "memory +20 % at 16,841 particles, +52 % at 65,681. no: that step factorises first "
+                   "and solves directly"),
        io::scalarKey("maxRelativeResidual", "1e-6", "-",
                      "A pressure solve with a larger residual stops the run", 0.0, 1.0, true),
        io::typedKey("coupling", io::KeyType::Dict, "{}", "",

@@ -67,6 +67,10 @@ class FluidSolver : public solvers::SolverModule {
     return config_.solution.solver.kind == linalg::SolverKind::BoomerAmg;
   }
   bool reusesFactorisation() const override { return config_.solution.solver.reuseFactorisation > 0; }
+  bool factorisesInBackground() const override {
+    return reusesFactorisation() && config_.solution.solver.backgroundFactorisation &&
+           config_.solution.solver.kind != linalg::SolverKind::BoomerAmg;
+  }
 
   /// solveStep() in the three parts the NSCP coupling iterates between (paper Table 1): beginStep
   /// predicts, moves the boundaries, finds neighbours and the surface, assembles and factorises A;

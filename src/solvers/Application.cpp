@@ -279,6 +279,10 @@ void printDryRun(const CaseSetup& setup) {
               " particles (across the fluid's narrower extent: the band of the sparse LU)");
   printStepPlan(setup, plan, n);
   Log::info("  peak memory     about " + megabytes(peakMemoryBytes(size, table)));
+  if (module.factorisesInBackground())
+    Log::info("                  while an LU is renewed in the background the old one is still held: "
+              "measured +12 / +20 / +52 % peak memory at 4,421 / 16,841 / 65,681 particles "
+              "(caseBenchmark; backgroundFactorisation no saves it)");
   const ModelSpread spread = templateSpread();
   Log::info("  cost            " + formatted("%.3g", micros) + " us/particle-step on " +
             std::to_string(threads) +

@@ -69,6 +69,9 @@ class SolverModule {
   /// True when a direct pressure solver keeps its LU for later steps (reuseFactorisation > 0): the
   /// dry run's cost table with reuse.
   virtual bool reusesFactorisation() const { return false; }
+  /// True when a reused LU is renewed on a thread of its own (backgroundFactorisation): the renewal
+  /// holds a second LU meanwhile (the dry run says so with the peak memory).
+  virtual bool factorisesInBackground() const { return false; }
   /// Number of structures coupled to the fluid by an iteration per step (the dry run's coupling
   /// estimate); 0: every step is one fluid step.
   virtual std::size_t coupledStructureCount() const { return 0; }

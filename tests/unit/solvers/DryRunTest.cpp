@@ -118,6 +118,14 @@ TEST_F(DryRun, AKeptFactorisationUsesItsOwnCostTable) {
   const double costReused = lastReal(reused, R"(\n\s*cost\s+([0-9.]+) us)");
   EXPECT_GT(costReused, 0.0) << reused;
   EXPECT_LT(costReused, costDirect);
+  // The LU renewed in the background holds a second LU meanwhile: the dry run says so, and not
+  // without reuse or with backgroundFactorisation off.
+  const std::string secondLu = "the old one is still held";
+  EXPECT_NE(reused.find(secondLu), std::string::npos) << reused;
+  EXPECT_EQ(direct.find(secondLu), std::string::npos) << direct;
+  runner_.set("system/mlpgrSolution", "backgroundFactorisation", "no");
+  ASSERT_EQ(runner_.run("mlpgrFsiFoam", "-dryRun"), 0) << "see " << runner_.dir() / "log.mlpgrFsiFoam";
+  EXPECT_EQ(readText(runner_.dir() / "log.mlpgrFsiFoam").find(secondLu), std::string::npos);
 }
 
 TEST(DryRunWithPlates, PrintsWhatEachCouplingIterationAdds) {
