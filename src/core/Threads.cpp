@@ -24,16 +24,8 @@ int setThreadCount(int count) {
   return previous;
 }
 
-SingleThreadedScope::SingleThreadedScope() : previous_(threadCount()) {
-#ifdef _OPENMP
-  omp_set_num_threads(1);
-#endif
-}
+SingleThreadedScope::SingleThreadedScope() : previous_(setThreadCount(1)) {}
 
-SingleThreadedScope::~SingleThreadedScope() {
-#ifdef _OPENMP
-  omp_set_num_threads(previous_);
-#endif
-}
+SingleThreadedScope::~SingleThreadedScope() { setThreadCount(previous_); }
 
 }  // namespace mlpgr

@@ -268,7 +268,7 @@ class DirectSolver final : public LinearSolver {
         kept_(config),
         tolerance_(config.tolerance),
         background_(config.reuseFactorisation > 0 && config.backgroundFactorisation) {}
-  ~DirectSolver() override { dropBackgroundLu(); }
+  ~DirectSolver() override { finishBackgroundLu(); }
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;
 
@@ -278,29 +278,25 @@ class DirectSolver final : public LinearSolver {
     requireSquare(A, name_);
     const SparseMatrix& M = compressedView(A, storage_);
     adoptBackgroundLu();
-    if (kept_.mayServe(M.rows())) {
-      kept_.serve();
-      matrix_ = &M;
+    const bool renew = !kept_.mayServe(M.rows());
+    if (renew && !mayRenewInBackground(M.rows())) {
+      factorise(M);
       return;
     }
-    if (mayRenewInBackground(M.rows())) {
-      kept_.serve();
-      matrix_ = &M;
-      startBackgroundLu(M);
-      return;
-    }
-    factorise(M);
+    kept_.serve();
+    matrix_ = &M;
+    if (renew) startBackgroundLu(M);
   }
 
   /// As compute(A.csc()), but a step that keeps the LU runs GMRES on A's rows in place: the
   /// column-major form is built only when a factorisation needs it.
   void computeAssembled(const AssembledMatrix& A) override {
     adoptBackgroundLu();
-    if (!kept_.mayServe(A.rows()) && !mayRenewInBackground(A.rows())) {
+    const bool renew = !kept_.mayServe(A.rows());
+    if (renew && !mayRenewInBackground(A.rows())) {
       compute(A.csc());
       return;
     }
-    const bool renew = !kept_.mayServe(A.rows());
     matrix_ = nullptr;
     kept_.serve();
     assembled_ = &A;
@@ -322,7 +318,7 @@ class DirectSolver final : public LinearSolver {
   std::string name() const override { return name_; }
 
   void startAfresh() override {
-    dropBackgroundLu();
+    finishBackgroundLu();  // a running factorisation is waited for and forgotten
     kept_.discard();      // no kept LU serves a later matrix: the next compute() factorises its own
     lu_->pattern.clear();  // after analysing its pattern, as a new solver's does
     spare_->pattern.clear();
@@ -372,7 +368,6 @@ class DirectSolver final : public LinearSolver {
   /// factorisation's). adoptBackgroundLu() waits for it.
   void startBackgroundLu(const SparseMatrix& M) {
     spareMatrix_ = M;  // the caller's arrays are re-assembled before the factorisation is adopted
-    spareRows_ = M.rows();
     spareFailure_ = nullptr;
     threadsBefore_ = setThreadCount(threadCount() - 1);
     worker_ = std::thread([this] {
@@ -395,15 +390,13 @@ class DirectSolver final : public LinearSolver {
       matrix_ = nullptr;  // no solve before the next compute(), as after a failed factorise()
       assembled_ = nullptr;
       if (spareFailure_) std::rethrow_exception(spareFailure_);
-      throwIfFailed(spareOutcome_, *lu_, spareRows_);
+      throwIfFailed(spareOutcome_, *lu_, spareMatrix_.rows());
     }
-    kept_.made(spareRows_);
+    kept_.made(spareMatrix_.rows());
   }
 
-  /// Waits for a background factorisation, if one runs, and forgets it.
-  void dropBackgroundLu() { finishBackgroundLu(); }
-
-  /// Waits for a background factorisation and counts it; false when none was running.
+  /// Waits for a background factorisation, if one runs, and counts it (the caller adopts or forgets
+  /// it); false when none was running.
   bool finishBackgroundLu() {
     if (!worker_.joinable()) return false;
     worker_.join();
@@ -499,7 +492,6 @@ class DirectSolver final : public LinearSolver {
   const bool background_;
   std::thread worker_;
   SparseMatrix spareMatrix_;
-  Eigen::Index spareRows_ = 0;
   typename Lu::Outcome spareOutcome_ = Lu::Outcome::Factorised;
   std::exception_ptr spareFailure_;
   int threadsBefore_ = 1;  ///< this thread's OpenMP thread count before the worker started

@@ -68,8 +68,8 @@ class FluidSolver : public solvers::SolverModule {
   }
   bool reusesFactorisation() const override { return config_.solution.solver.reuseFactorisation > 0; }
   bool factorisesInBackground() const override {
-    return reusesFactorisation() && config_.solution.solver.backgroundFactorisation &&
-           config_.solution.solver.kind != linalg::SolverKind::BoomerAmg;
+    return reusesFactorisation() && !multigridPressureSolver() &&
+           config_.solution.solver.backgroundFactorisation;
   }
 
   /// solveStep() in the three parts the NSCP coupling iterates between (paper Table 1): beginStep
