@@ -26,6 +26,7 @@ class FsiSolver : public solvers::SolverModule {
                                  io::vtk::Format format) const override;
   void writeState(io::Dictionary& state) const override;
   void afterWrite() override { fluid_.afterWrite(); }
+  void nextWriteIn(long long steps) override { fluid_.nextWriteIn(steps); }
   std::vector<std::string> stepReport() const override;
   std::size_t particleCount() const override { return fluid_.particleCount(); }
   std::vector<const io::Dictionary*> dictionaries() const override;

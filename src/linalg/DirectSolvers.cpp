@@ -22,11 +22,16 @@
 //  - there is no factorisation yet, the size changed or the last factorisation failed;
 //  - the LU has already served reuseFactorisation compute() calls since it was computed;
 //  - a GMRES solve with it since the last compute() needed more than reuseIterations iterations
-//    (the matrix has drifted: a fresh LU is cheaper than growing iteration counts).
+//    (the matrix has drifted: a fresh LU is cheaper than growing iteration counts);
+// except that an LU due for either reason serves on when the caller announced (expectStartAfresh:
+// the next write) that startAfresh() comes within a few compute() calls, too soon for a new LU to
+// pay (KeptSetUp::renewalWouldNotPay).
 // A GMRES solve that does not converge within max(2 reuseIterations, 10) iterations (an abrupt
 // change of the matrix, or a singular new matrix) factorises the current matrix in solve() and
 // solves directly, so the result is never worse than the direct solver's, and a singular matrix is
-// reported exactly as without reuse. On a step that keeps the LU of an assembled matrix
+// reported exactly as without reuse. With reuse, an LU factorised in place has its single-precision
+// copy taken at once, on all of this thread's OpenMP threads (L and U side by side), not at its first
+// sweep inside a single-threaded GMRES iteration. On a step that keeps the LU of an assembled matrix
 // (computeAssembled), GMRES multiplies with its compressed rows in place, in parallel: the
 // column-major copy is built only for a factorisation. factorisationCount() counts every numeric
 // factorisation. With a fresh LU, solve() is the plain direct solve. The result of a GMRES solve differs from the direct
@@ -267,6 +272,7 @@ class DirectSolver final : public LinearSolver {
       : name_(std::move(solverName)),
         kept_(config),
         tolerance_(config.tolerance),
+        reuse_(config.reuseFactorisation > 0),
         background_(config.reuseFactorisation > 0 && config.backgroundFactorisation) {}
   ~DirectSolver() override { finishBackgroundLu(); }
   DirectSolver(const DirectSolver&) = delete;
@@ -317,6 +323,8 @@ class DirectSolver final : public LinearSolver {
 
   std::string name() const override { return name_; }
 
+  void expectStartAfresh(long long computes) override { kept_.freshStartIn(computes); }
+
   void startAfresh() override {
     finishBackgroundLu();  // a running factorisation is waited for and forgotten
     kept_.discard();      // no kept LU serves a later matrix: the next compute() factorises its own
@@ -339,6 +347,7 @@ class DirectSolver final : public LinearSolver {
     const typename Lu::Outcome outcome = lu_->factorise(M);
     countFactorisation(*lu_);
     throwIfFailed(outcome, *lu_, M.rows());
+    if (reuse_) lu_->lu.prepareForPreconditioning();  // now, on all threads: the next steps sweep it
     kept_.made(M.rows());
     matrix_ = &M;
   }
@@ -371,6 +380,7 @@ class DirectSolver final : public LinearSolver {
     spareFailure_ = nullptr;
     threadsBefore_ = setThreadCount(threadCount() - 1);
     worker_ = std::thread([this] {
+      const SingleThreadedScope oneThread;  // the other core is this thread's caller's
       try {
         spareOutcome_ = spare_->factorise(spareMatrix_);
         if (spareOutcome_ == Lu::Outcome::Factorised) spare_->lu.prepareForPreconditioning();
@@ -486,6 +496,8 @@ class DirectSolver final : public LinearSolver {
   KeptSetUp kept_;          ///< whether lu_ may serve the next matrix, and whether it is *matrix_'s
   const double tolerance_;  ///< relative residual of the GMRES solves
   RightPreconditionedGmres gmres_;
+
+  const bool reuse_;  ///< reuseFactorisation > 0: an LU may serve later matrices
 
   // The background factorisation (backgroundFactorisation): a thread factorising spareMatrix_ into
   // spare_ while lu_ serves the matrix it was copied from.

@@ -94,6 +94,9 @@ class LinearSolver {
   /// compute() works as that of a new solver. Called where a restart could begin, so that a run and
   /// its restart solve alike. Default: nothing is carried over.
   virtual void startAfresh() {}
+  /// startAfresh() will come after `computes` more compute() calls, the next one included (0: not
+  /// known). A set-up due for renewal may then serve on instead of being renewed for a few calls.
+  virtual void expectStartAfresh(long long computes) { (void)computes; }
 
   /// Symbolic analyses and numeric factorisations (preconditioner builds for Krylov solvers) done
   /// by compute() so far: an unchanged sparsity pattern skips the analysis, solve() does neither

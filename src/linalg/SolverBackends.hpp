@@ -25,8 +25,10 @@ std::unique_ptr<LinearSolver> makeBoomerAmgSolver(const LinearSolverConfig& conf
 /// When a set-up kept under reuseFactorisation (a numeric LU, an AMG hierarchy) may serve the next
 /// compute(): one exists, it was made for a matrix of that size, it has served fewer than
 /// reuseFactorisation later calls, and no solve with it since needed more than reuseIterations
-/// (nor did startAfresh() ask for a new one). A solve with a kept set-up may take at most
-/// max(2 reuseIterations, 10) iterations before the backend makes a fresh one.
+/// (nor did startAfresh() ask for a new one); or it is due for renewal but a write comes too soon
+/// for a renewal to pay (renewalWouldNotPay(); backends told by expectStartAfresh(): the direct
+/// solvers). A solve with a kept set-up may take at most max(2 reuseIterations, 10) iterations
+/// before the backend makes a fresh one.
 class KeptSetUp {
  public:
   explicit KeptSetUp(const LinearSolverConfig& config)
@@ -35,12 +37,18 @@ class KeptSetUp {
         laggedIterationLimit_(std::max(2 * config.reuseIterations, 10)) {}
 
   bool mayServe(Eigen::Index rows) const {
-    return reuse_ > 0 && valid_ && rows == rows_ && age_ < reuse_ && !renewNext_;
+    if (!(reuse_ > 0 && valid_ && rows == rows_)) return false;
+    return (age_ < reuse_ && !renewNext_) || renewalWouldNotPay();
   }
   /// The set-up serves one more compute() than its own.
   void serve() { ++age_; }
+  /// startAfresh() comes after `computes` more compute() calls, the next one included (0: unknown).
+  void freshStartIn(long long computes) { computesToFreshStart_ = std::max(0LL, computes); }
   /// The set-up is being replaced (and is unusable until made()).
-  void discard() { valid_ = false; }
+  void discard() {
+    valid_ = false;
+    lastIterations_ = 0;
+  }
   /// A new set-up of a rows x rows matrix was made.
   void made(Eigen::Index rows) {
     valid_ = true;
@@ -52,6 +60,7 @@ class KeptSetUp {
   void renewNext() { renewNext_ = true; }
   /// A solve with the kept set-up converged in `iterations`: too many make the next compute() renew it.
   void laggedSolveTook(int iterations) {
+    lastIterations_ = iterations;
     if (iterations > reuseIterations_) renewNext_ = true;
   }
   /// True when a set-up of a rows x rows matrix exists (whether or not it may serve the next one).
@@ -61,12 +70,29 @@ class KeptSetUp {
   int laggedIterationLimit() const { return laggedIterationLimit_; }
 
  private:
+  /// A set-up due for renewal serves on when startAfresh() (a write) would drop its successor after
+  /// at most kRenewalPaysAfter - 1 more matrices, and its last solve was still well inside the
+  /// iteration limit (halfway between reuseIterations and the limit). A renewal costs about one
+  /// numeric LU; one with a fresh LU saves about reuseIterations - 2 iterations a step, so it pays
+  /// only over several steps: on the solitary-wave template (2 threads) a renewal cost 40-50 ms of
+  /// wall time, each iteration 1.3 ms, and renewals due 3 steps before a write cost 160 ms over
+  /// those steps against 134 ms without (README "Speed"). Deterministic: the count comes from the
+  /// write schedule, which a restarted run shares.
+  bool renewalWouldNotPay() const {
+    constexpr long long kRenewalPaysAfter = 5;
+    return computesToFreshStart_ > 0 && computesToFreshStart_ <= kRenewalPaysAfter &&
+           2 * lastIterations_ <= reuseIterations_ + laggedIterationLimit_;
+  }
+
   int reuse_;                 ///< compute() calls a set-up may serve after its own (0: none)
   int reuseIterations_;       ///< more iterations than this: renew at the next compute()
   int laggedIterationLimit_;  ///< iterations of a lagged solve before a fresh set-up
   bool valid_ = false;
   bool renewNext_ = false;
   int age_ = 0;  ///< compute() calls served since the set-up was made
+  int lastIterations_ = 0;  ///< of the last solve with the kept set-up
+  /// compute() calls until startAfresh(), the next one included (0: unknown)
+  long long computesToFreshStart_ = 0;
   Eigen::Index rows_ = 0;
 };
 

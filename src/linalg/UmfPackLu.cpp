@@ -3,10 +3,12 @@
 #include <umfpack.h>
 
 #include <algorithm>
+#include <exception>
 #include <mutex>
 #include <string>
 
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
 
 namespace mlpgr::linalg::detail {
 
@@ -168,37 +170,71 @@ void UmfPackLu::copyFactors() {
     throw NumericalError("UMFPACK: the factors cannot be read back (umfpack_di_get_lunz)");
   }
   const auto n = static_cast<std::size_t>(n_);
-  lRowStart_.resize(n + 1);
-  lColumns_.resize(static_cast<std::size_t>(lEntries));
-  // U comes by columns; it is kept by rows only (the columns are staging, freed on return).
-  std::vector<int> uColumnStart(n + 1), uRows(static_cast<std::size_t>(uEntries));
-  std::vector<float> uOffDiagonal;
-  rowPivots_.resize(n);
-  columnPivots_.resize(n);
-  uDiagonal_.resize(n);
-  pivotRowScale_.resize(n);
   workspace_.resize(n);
-  // L, then U, through one double-precision staging array (UMFPACK returns the factors in double).
-  std::vector<double> staging(static_cast<std::size_t>(std::max(lEntries, uEntries)));
-  std::vector<double>& rowScale = workspace_;  // R, by original row; workspace_ is free until a solve
+  // L and U are read back independently (each umfpack_di_get_numeric call walks the factors, which
+  // it only reads: valgrind --tool=helgrind finds no race between two calls on one Numeric from two
+  // std::threads): on two threads when the caller's OpenMP regions have them (a factorisation done in
+  // place; the background one runs single-threaded). 16,845 rows: 20 ms serial, 15 ms on two.
+  // No exception may leave a section (std::bad_alloc): each is carried out and rethrown here.
+  bool lowerCopied = false, upperCopied = false;
+  std::exception_ptr lowerFailure, upperFailure;
   int reciprocal = 0;
-  bool copied = umfpack_di_get_numeric(lRowStart_.data(), lColumns_.data(), staging.data(), nullptr, nullptr,
-                                       nullptr, rowPivots_.data(), columnPivots_.data(), uDiagonal_.data(),
-                                       &reciprocal, rowScale.data(), numeric_) == UMFPACK_OK;
-  // umfpack_get_numeric.h: the last entry of each row of L is its unit diagonal, the last entry of
-  // each column of U its diagonal (nonzero: a singular matrix fails factorise()).
-  copied = copied && splitOffDiagonal(lRowStart_, lColumns_, staging, lOffDiagonal_);
-  copied = copied && umfpack_di_get_numeric(nullptr, nullptr, nullptr, uColumnStart.data(), uRows.data(),
-                                            staging.data(), nullptr, nullptr, nullptr, nullptr, nullptr,
-                                            numeric_) == UMFPACK_OK;
-  copied = copied && splitOffDiagonal(uColumnStart, uRows, staging, uOffDiagonal);
-  if (!copied) throw NumericalError("UMFPACK: the factors cannot be read back (umfpack_di_get_numeric)");
-  columnsToRows(uColumnStart, uRows, uOffDiagonal, uRowStart_, uColumns_, uRowOffDiagonal_);
+#pragma omp parallel sections num_threads(2) if (threadCount() > 1)
+  {
+#pragma omp section
+    try {
+      lowerCopied = copyLower(lEntries, reciprocal);
+    } catch (...) {
+      lowerFailure = std::current_exception();
+    }
+#pragma omp section
+    try {
+      upperCopied = copyUpper(uEntries);
+    } catch (...) {
+      upperFailure = std::current_exception();
+    }
+  }
+  if (lowerFailure) std::rethrow_exception(lowerFailure);
+  if (upperFailure) std::rethrow_exception(upperFailure);
+  if (!lowerCopied || !upperCopied)
+    throw NumericalError("UMFPACK: the factors cannot be read back (umfpack_di_get_numeric)");
+  const std::vector<double>& rowScale = workspace_;  // R, by original row (copyLower)
+  pivotRowScale_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double scale = rowScale[static_cast<std::size_t>(rowPivots_[k])];
     pivotRowScale_[k] = reciprocal != 0 ? scale : 1.0 / scale;
   }
   factorsCopied_ = true;
+}
+
+bool UmfPackLu::copyLower(int entries, int& reciprocal) {
+  const auto n = static_cast<std::size_t>(n_);
+  lRowStart_.resize(n + 1);
+  lColumns_.resize(static_cast<std::size_t>(entries));
+  rowPivots_.resize(n);
+  columnPivots_.resize(n);
+  uDiagonal_.resize(n);
+  std::vector<double> staging(static_cast<std::size_t>(entries));  // UMFPACK returns double
+  std::vector<double>& rowScale = workspace_;  // free until a solve
+  // umfpack_get_numeric.h: the last entry of each row of L is its unit diagonal.
+  return umfpack_di_get_numeric(lRowStart_.data(), lColumns_.data(), staging.data(), nullptr, nullptr,
+                                nullptr, rowPivots_.data(), columnPivots_.data(), uDiagonal_.data(),
+                                &reciprocal, rowScale.data(), numeric_) == UMFPACK_OK &&
+         splitOffDiagonal(lRowStart_, lColumns_, staging, lOffDiagonal_);
+}
+
+bool UmfPackLu::copyUpper(int entries) {
+  // U comes by columns; it is kept by rows only (the columns are staging, freed on return). The last
+  // entry of each column is its diagonal (nonzero: a singular matrix fails factorise()).
+  std::vector<int> columnStart(static_cast<std::size_t>(n_) + 1), rows(static_cast<std::size_t>(entries));
+  std::vector<double> staging(static_cast<std::size_t>(entries));
+  std::vector<float> offDiagonal;
+  if (umfpack_di_get_numeric(nullptr, nullptr, nullptr, columnStart.data(), rows.data(), staging.data(),
+                             nullptr, nullptr, nullptr, nullptr, nullptr, numeric_) != UMFPACK_OK ||
+      !splitOffDiagonal(columnStart, rows, staging, offDiagonal))
+    return false;
+  columnsToRows(columnStart, rows, offDiagonal, uRowStart_, uColumns_, uRowOffDiagonal_);
+  return true;
 }
 
 void UmfPackLu::prepareApproximateSolves() {

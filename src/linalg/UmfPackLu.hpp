@@ -44,7 +44,8 @@ class UmfPackLu {
   /// after factorise()); its error relative to solve() is of the order of cond(A) 1e-7.
   void approximateSolve(const double* b, double* x);
   /// Takes the copy of the factors approximateSolve() sweeps over now (no-op when taken or when there
-  /// is no factorisation), e.g. on the thread that factorised.
+  /// is no factorisation), e.g. on the thread that factorised. L and U are copied side by side when
+  /// the calling thread's OpenMP regions have two threads or more (16,845 rows: 15 against 20 ms).
   void prepareApproximateSolves();
   /// Why the last analyse(), factorise() or solve() failed, in words ("" after a success).
   std::string failure() const;
@@ -53,6 +54,10 @@ class UmfPackLu {
 
  private:
   void copyFactors();
+  /// The two halves of copyFactors(), independent: L with the permutations, U's diagonal and R (into
+  /// workspace_); and U's off-diagonal entries, by rows. False when UMFPACK's read-back fails.
+  bool copyLower(int entries, int& reciprocal);
+  bool copyUpper(int entries);
   void freeNumeric();
   void freeSymbolic();
 

@@ -58,6 +58,8 @@ class FluidSolver : public solvers::SolverModule {
     linearSolver_->startAfresh();
     previousPressure_.resize(0);
   }
+  /// One compute() of the pressure matrix per step.
+  void nextWriteIn(long long steps) override { linearSolver_->expectStartAfresh(steps); }
   std::vector<std::string> stepReport() const override;
   std::size_t particleCount() const override { return set_.size(); }
   std::vector<const io::Dictionary*> dictionaries() const override;

@@ -126,6 +126,7 @@ void TimeLoop::step() {
   runTime_.setDeltaT(adjust ? module_.maxDeltaT(runTime_.config().maxCo)
                             : std::numeric_limits<double>::infinity());
   const double dt = runTime_.deltaT();
+  module_.nextWriteIn(runTime_.stepsToNextWrite());
   const double courant = module_.courantNumber(dt);
   const double timeBefore = runTime_.value();
   runTime_.advance();

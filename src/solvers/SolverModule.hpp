@@ -54,6 +54,9 @@ class SolverModule {
   /// that carries work from step to step outside its state (a kept factorisation) drops it now: the
   /// uninterrupted run then makes the same steps as the restarted one. Default: nothing to drop.
   virtual void afterWrite() {}
+  /// Called before each step: the next write (and afterWrite()) comes after `steps` steps, this one
+  /// included (estimated with the current time step when it varies).
+  virtual void nextWriteIn(long long steps) { (void)steps; }
 
   /// One or more log lines of statistics of the last step (solver residual, counts, ...).
   virtual std::vector<std::string> stepReport() const = 0;

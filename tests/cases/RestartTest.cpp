@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "../support/CaseRunner.hpp"
@@ -29,7 +31,8 @@ void shortenSolitaryWave(testsupport::CaseRunner& c) {
 /// at endTime: bitwise with tolerance 0, else positions [m], velocities [m/s] and pressures [Pa]
 /// within tolerance times the largest magnitude of each field.
 void expectSplitRunMatches(const std::string& templateName, double splitTime, double endTime,
-                           void (*edit)(testsupport::CaseRunner&), double tolerance = 0.0) {
+                           const std::function<void(testsupport::CaseRunner&)>& edit,
+                           double tolerance = 0.0) {
   testsupport::CaseRunner whole(templateName, "restartWhole_" + templateName);
   if (edit) edit(whole);
   whole.set("system/controlDict", "endTime", std::to_string(endTime));
@@ -57,6 +60,18 @@ void expectSplitRunMatches(const std::string& templateName, double splitTime, do
                  (a.velocity[i] - b.velocity[i]).norm() > tolerance * maxU ||
                  std::abs(a.pressure[i] - b.pressure[i]) > tolerance * maxP || a.kind[i] != b.kind[i];
   EXPECT_EQ(differing, 0u) << "particles differ after the restart (relative tolerance " << tolerance << ")";
+}
+
+/// The shortened solitary wave with a kept LU (GMRES to 1e-8 on it, renewed after `reuse` later
+/// matrices or past 20 iterations), written every `writeInterval` s, split at 2.0 s: bitwise.
+void expectSolitaryWaveWithKeptLuSplitMatches(const std::string& writeInterval, const std::string& reuse) {
+  expectSplitRunMatches("solitaryWaveFlatBed", 2.0, 2.4, [&](testsupport::CaseRunner& c) {
+    shortenSolitaryWave(c);
+    c.set("system/controlDict", "writeInterval", writeInterval);
+    c.set("system/mlpgrSolution", "reuseFactorisation", reuse);
+    c.set("system/mlpgrSolution", "reuseIterations", "20");
+    c.set("system/mlpgrSolution", "tolerance", "1e-8");
+  });
 }
 
 }  // namespace
@@ -112,14 +127,15 @@ TEST(FluidRestart, SolitaryWaveWithReusedFactorisationsMatchesBitwise) {
   // does, and every later step repeats: bitwise, as without reuse. The settings keep an LU for many
   // steps (GMRES to 1e-8 needs 2-6 iterations on it), so that the run holds one at 2.0 s: without
   // the drop at the write the two runs differ there.
-  expectSplitRunMatches(
-      "solitaryWaveFlatBed", 2.0, 2.4,
-      [](testsupport::CaseRunner& c) {
-        shortenSolitaryWave(c);
-        c.set("system/mlpgrSolution", "reuseFactorisation", "10");
-        c.set("system/mlpgrSolution", "reuseIterations", "20");
-        c.set("system/mlpgrSolution", "tolerance", "1e-8");
-      });
+  expectSolitaryWaveWithKeptLuSplitMatches("0.1", "10");
+}
+
+TEST(FluidRestart, SolitaryWaveWithRenewalsSkippedBeforeWritesMatchesBitwise) {
+  // Writes every 10 steps and an LU renewed after 2 later matrices: in each interval the LU made at
+  // the step after the write is renewed (in the background) at the 4th step, and the renewal due at
+  // the 7th is skipped, the write being 4 steps away (KeptSetUp::renewalWouldNotPay). The restarted
+  // run counts the steps to its writes from the same schedule, so it makes the same decisions.
+  expectSolitaryWaveWithKeptLuSplitMatches("0.2", "2");
 }
 
 TEST(FluidRestart, SolitaryWaveWithAKrylovSolverMatchesBitwise) {

@@ -1,5 +1,6 @@
 #include "io/case/RunTime.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -88,6 +89,22 @@ void RunTime::adjustToWriteTimes() {
   const double n = std::max(1.0, std::ceil(steps - sliverFraction));
   deltaT_ = remaining / n;
   if (n == 1.0) landOn_ = target;
+}
+
+long long RunTime::stepsToNextWrite() const {
+  // A time t is reached (written, or the end) by the first step with t_step >= t - dt/2, as in
+  // writeIndexAt() and reachedEndTime().
+  const auto stepsTo = [this](double target) -> long long {
+    const double steps = (target - value_) / deltaT_ - 0.5;
+    if (!(steps < 1e15)) return std::numeric_limits<long long>::max();
+    return std::max(1LL, static_cast<long long>(std::ceil(steps)));
+  };
+  const long long toEnd = stepsTo(endTime());
+  if (config_.writeControl == WriteControl::TimeStep) {
+    const long long every = std::max(1LL, std::llround(config_.writeInterval));
+    return std::min(toEnd, every - timeIndex_ % every);
+  }
+  return std::min(toEnd, stepsTo(nextWriteTime()));
 }
 
 long long RunTime::writeIndexAt(double time) const {

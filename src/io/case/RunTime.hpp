@@ -56,6 +56,11 @@ class RunTime {
   /// always at the end time, unlike OpenFOAM) and whether the run stops.
   void advance();
 
+  /// Steps until the next write (on the schedule, or the end time), the coming one included, at the
+  /// time step set by setDeltaT(): exact for a constant step and for adjustableRunTime, an estimate
+  /// when the step varies. Very large (LLONG_MAX) when nothing is ever written.
+  long long stepsToNextWrite() const;
+
   /// Whether the current time is to be written.
   bool writeTime() const { return writeTime_; }
   /// Requests a write of the current time and a stop (signals).

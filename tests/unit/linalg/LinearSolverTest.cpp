@@ -383,6 +383,66 @@ TEST_P(DirectBackend, AFactorisationServesAtMostReuseFactorisationLaterComputes)
   EXPECT_EQ(setUpCountsOverSevenComputes(*solver, 1e-8, x), (std::vector<int>{1, 1, 1, 2, 2, 2, 3}));
 }
 
+// A renewal that a write would drop soon is skipped (KeptSetUp::renewalWouldNotPay): with a write
+// announced after the 6th compute, the LU due at the 4th (reuseFactorisation 2) serves on to the
+// 6th; after startAfresh() the 7th factorises its own matrix. Each answer still within 1e-8 of a
+// fresh LU (GMRES to 1e-12). With the write further off than 5 computes, the renewals are as
+// without it (1 1 1 2 2 2, and the 7th after startAfresh()).
+TEST_P(DirectBackend, ARenewalThatTheNextWriteWouldDropIsSkipped) {
+  for (const long long writeAfter : {6LL, 12LL}) {
+    LinearSolverConfig config = reuseConfig(GetParam(), 2);
+    config.backgroundFactorisation = false;
+    auto solver = makeLinearSolver(config);
+    const SparseMatrix A = convectionDiffusion(20);
+    std::vector<int> counts;
+    Vector x;
+    for (int k = 1; k <= 7; ++k) {
+      const SparseMatrix M = perturbed(A, 1e-4, 5u + static_cast<unsigned>(k));
+      solver->expectStartAfresh(k <= 6 ? writeAfter - k + 1 : 25);
+      solver->compute(M);
+      const Vector b = M * exactSolution(M.rows(), 0.3 * k);
+      solver->solve(b, x);
+      EXPECT_LT(relativeError(x, freshDirectSolution(SolverKind::UmfPack, M, b)), 1e-8);
+      counts.push_back(solver->factorisationCount());
+      if (k == 6) solver->startAfresh();
+    }
+    const std::vector<int> expected =
+        writeAfter == 6 ? std::vector<int>{1, 1, 1, 1, 1, 1, 2} : std::vector<int>{1, 1, 1, 2, 2, 2, 3};
+    EXPECT_EQ(counts, expected) << "write after compute " << writeAfter;
+  }
+}
+
+// The rule itself: a set-up due for renewal (by age or by iterations) serves on only when the write
+// is at most 5 computes away (0: not known) and its last solve took at most halfway between
+// reuseIterations (5) and the iteration limit (10): 7 iterations, not 8.
+TEST(KeptSetUp, ServesOnPastItsRenewalOnlyJustBeforeAWrite) {
+  LinearSolverConfig config;
+  config.reuseFactorisation = 2;
+  config.reuseIterations = 5;
+  detail::KeptSetUp kept(config);
+  kept.made(10);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_TRUE(kept.mayServe(10));
+    kept.serve();
+    kept.laggedSolveTook(3);
+  }
+  EXPECT_FALSE(kept.mayServe(10));  // served reuseFactorisation later matrices
+  for (const long long computes : {1LL, 5LL}) {
+    kept.freshStartIn(computes);
+    EXPECT_TRUE(kept.mayServe(10)) << computes;
+    EXPECT_FALSE(kept.mayServe(11)) << "another size";
+  }
+  for (const long long computes : {0LL, 6LL}) {
+    kept.freshStartIn(computes);
+    EXPECT_FALSE(kept.mayServe(10)) << computes;
+  }
+  kept.freshStartIn(3);
+  kept.laggedSolveTook(7);
+  EXPECT_TRUE(kept.mayServe(10));
+  kept.laggedSolveTook(8);
+  EXPECT_FALSE(kept.mayServe(10));
+}
+
 // backgroundFactorisation (the default): the compute() whose LU is due (the 4th and the 7th) is
 // still solved with the kept one while its own matrix is factorised on another thread; that LU is
 // counted and serves from the next compute(): factorisations counted at calls 1 and 5, each answer

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "TestVectors.hpp"
+#include "core/Threads.hpp"
 
 namespace mlpgr::linalg::detail {
 namespace {
@@ -83,6 +84,29 @@ TEST(UmfPackLu, ARefactorisationReplacesTheCopiedFactors) {
   const Vector bB = B * xExact;
   lu.approximateSolve(bB.data(), x.data());
   EXPECT_LT(relativeError(x, xExact), 1e-6);
+}
+
+// The copy is taken with L and U side by side when the caller's OpenMP regions have two threads
+// (prepareApproximateSolves after a factorisation in place), one after the other on one thread:
+// either way the same entries, so the sweeps give the same answer bit for bit, within the
+// single-precision bound of CopiedFactorsSolveTheSystemToSinglePrecision.
+TEST(UmfPackLu, TheCopyOfTheFactorsIsTheSameOnOneThreadAndOnTwo) {
+  const SparseMatrix A = scaledPivotingMatrix(30);
+  const Vector b = A * exactSolution(A.rows(), 0.7);
+  std::vector<Vector> answers;
+  for (const int threads : {1, 2}) {
+    const int before = setThreadCount(threads);
+    UmfPackLu lu;
+    ASSERT_TRUE(lu.analyse(A));
+    ASSERT_TRUE(lu.factorise(A));
+    lu.prepareApproximateSolves();
+    setThreadCount(before);
+    Vector x(A.rows());
+    lu.approximateSolve(b.data(), x.data());
+    EXPECT_LT(relativeError(x, exactSolution(A.rows(), 0.7)), 1e-6) << threads << " threads";
+    answers.push_back(x);
+  }
+  EXPECT_EQ(answers[0], answers[1]);
 }
 
 TEST(UmfPackLu, NumericallySingularMatrixFailsTheFactorisation) {

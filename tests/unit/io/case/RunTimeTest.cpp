@@ -101,6 +101,46 @@ TEST(RunTime, AContinuedRunKeepsTheWriteScheduleOfTheFirstRun) {
   EXPECT_NEAR(written[2], 0.5, 1e-12);
 }
 
+/// Runs to the end; at each step, stepsToNextWrite() (after setDeltaT) must equal the steps actually
+/// made until the next writeTime(), this one included.
+void expectStepsToNextWriteExact(RunTime& time, double courantLimit = noLimit) {
+  std::vector<long long> predicted, actual;
+  long long sinceLastWrite = 0;
+  while (time.running()) {
+    time.setDeltaT(courantLimit);
+    predicted.push_back(time.stepsToNextWrite());
+    time.advance();
+    ++sinceLastWrite;
+    if (time.writeTime()) {  // the steps since the last write counted down to 1 at this one
+      for (long long k = 0; k < sinceLastWrite; ++k) actual.push_back(sinceLastWrite - k);
+      sinceLastWrite = 0;
+    }
+  }
+  EXPECT_EQ(predicted, actual);
+}
+
+// stepsToNextWrite(), which lets a kept LU skip a renewal that the next write would drop: exact for
+// the schedules of a constant step (timeStep; runTime on and off a multiple of dt, where the write
+// index rounds at dt/2; an end time off the schedule) and for adjustableRunTime.
+TEST(RunTime, StepsToNextWriteCountsTheStepsUntilTheNextWrite) {
+  RunTime everyThird(config(1.0, 0.1, WriteControl::TimeStep, 3), StartState{});
+  expectStepsToNextWriteExact(everyThird);  // 3 2 1 3 2 1 3 2 1 1 (the end at step 10)
+  RunTime restarted(config(1.0, 0.1, WriteControl::TimeStep, 3), StartState{0.4, "0.4", 4, {}, {}, {}});
+  expectStepsToNextWriteExact(restarted);
+  RunTime onMultiple(config(1.0, 0.01, WriteControl::RunTime, 0.25), StartState{});
+  expectStepsToNextWriteExact(onMultiple);
+  RunTime offMultiple(config(1.0, 0.1, WriteControl::RunTime, 0.27), StartState{});
+  expectStepsToNextWriteExact(offMultiple);  // writes at steps 3, 5, 8 and the end, 10
+  RunTime endOffSchedule(config(0.25, 0.05, WriteControl::RunTime, 0.1), StartState{});
+  expectStepsToNextWriteExact(endOffSchedule);
+  auto adjustable = config(0.5, 0.03, WriteControl::AdjustableRunTime, 0.1);
+  adjustable.adjustTimeStep = true;
+  adjustable.maxDeltaT = 1.0;
+  RunTime landing(adjustable, StartState{});
+  expectStepsToNextWriteExact(landing, 0.03);
+  EXPECT_EQ(landing.timeIndex(), 20);
+}
+
 TEST(RunTime, AdjustableRunTimeHitsWriteTimesExactly) {
   // Courant limit 0.03, interval 0.1: 0.1/0.03 = 3.33 -> 4 equal steps of 0.025 per interval.
   auto c = config(0.5, 0.03, WriteControl::AdjustableRunTime, 0.1);
