@@ -26,7 +26,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SuiteSparse REQUIRED COMPONENTS UMFPACK KLU CHOLMOD)
+find_package(SuiteSparse REQUIRED COMPONENTS UMFPACK KLU CHOLMOD CAMD)
 find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
 # mlpgr::openmp: OpenMP where it pays (neighbour search, assembly, gradients), or nothing.

@@ -1,7 +1,7 @@
 mlpgr_library(linalg
-  SOURCES LinearSolver.cpp AssembledMatrix.cpp DirectSolvers.cpp UmfPackLu.cpp KrylovSolvers.cpp HypreSolver.cpp
+  SOURCES LinearSolver.cpp AssembledMatrix.cpp DirectSolvers.cpp UmfPackLu.cpp TwoWaySplit.cpp KrylovSolvers.cpp HypreSolver.cpp
   DEPENDS mlpgr::core Eigen3::Eigen
-  PRIVATE_DEPENDS SuiteSparse::UMFPACK SuiteSparse::KLU mlpgr::openmp)
+  PRIVATE_DEPENDS SuiteSparse::UMFPACK SuiteSparse::KLU SuiteSparse::CAMD mlpgr::openmp)
 
 # The BoomerAMG backend needs hypre (Debian: libhypre-dev). Without it the project still builds and
 # pressureSolver BoomerAMG is an InputError naming the package.

@@ -15,7 +15,8 @@
 // (3-5 per step on the benchmark's moving hump, about 1e-3 per iteration; each one LU solve and one
 // product with A; UMFPACK's kept LU is applied by sweeps over a single-precision copy of its factors,
 // about 0.57 times the time of UMFPACK's own solve on the benchmark, with the same GMRES iterations:
-// the preconditioner's 1e-7 rounding is far below its drift). Any nonsingular old LU is a valid
+// the preconditioner's 1e-7 rounding is far below its drift; a kept LU is ordered so that its two
+// halves are swept on two threads, UmfPackLu::splitSweepsInTwo). Any nonsingular old LU is a valid
 // preconditioner, whatever
 // the new matrix's values or sparsity pattern (neighbours that come and go); only the size must be
 // the same. compute() factorises afresh (analysing first if the pattern changed) when
@@ -183,18 +184,21 @@ class RightPreconditionedGmres {
   Vector residual_;
 };
 
-/// The LU backends of DirectSolver, all with analyse(A), factorise(A) (false on failure), solve(b, x)
-/// (x = A^-1 b, false on failure), precondition(v, z): the same, for the many solves of a kept LU,
-/// and failure() / outOfMemory(): why the last call failed.
+/// The LU backends of DirectSolver, all with keepsItsLu(kept) (the LU will serve later matrices),
+/// analyse(A), factorise(A) (false on failure), solve(b, x) (x = A^-1 b, false on failure),
+/// precondition(v, z, threads): the same, for the many solves of a kept LU, on up to `threads`
+/// threads, and failure() / outOfMemory(): why the last call failed.
 
 /// UMFPACK through its C interface; a kept LU is applied by sweeps over its copied factors.
 class UmfPackBackend {
  public:
+  /// A kept LU (reuse) is analysed for sweeps on two threads (UmfPackLu::splitSweepsInTwo).
+  void keepsItsLu(bool kept) { lu_.splitSweepsInTwo(kept); }
   bool analyse(const SparseMatrix& A) { return lu_.analyse(A); }
   bool factorise(const SparseMatrix& A) { return lu_.factorise(A); }
   bool solve(const double* b, double* x) { return lu_.solve(b, x); }
-  bool precondition(const double* v, double* z) {
-    lu_.approximateSolve(v, z);
+  bool precondition(const double* v, double* z, int threads) {
+    lu_.approximateSolve(v, z, threads);
     return true;
   }
   void prepareForPreconditioning() { lu_.prepareApproximateSolves(); }
@@ -221,7 +225,8 @@ class KluBackend {
     Eigen::Map<Vector>(x, n) = lu_.solve(Eigen::Map<const Vector>(b, n));
     return lu_.info() == Eigen::Success;
   }
-  bool precondition(const double* v, double* z) { return solve(v, z); }
+  void keepsItsLu(bool) {}
+  bool precondition(const double* v, double* z, int) { return solve(v, z); }
   void prepareForPreconditioning() {}
   std::string failure() const {
     switch (lu_.kluCommon().status) {
@@ -273,7 +278,10 @@ class DirectSolver final : public LinearSolver {
         kept_(config),
         tolerance_(config.tolerance),
         reuse_(config.reuseFactorisation > 0),
-        background_(config.reuseFactorisation > 0 && config.backgroundFactorisation) {}
+        background_(config.reuseFactorisation > 0 && config.backgroundFactorisation) {
+    lu_->lu.keepsItsLu(reuse_);
+    spare_->lu.keepsItsLu(reuse_);
+  }
   ~DirectSolver() override { finishBackgroundLu(); }
   DirectSolver(const DirectSolver&) = delete;
   DirectSolver& operator=(const DirectSolver&) = delete;
@@ -455,9 +463,10 @@ class DirectSolver final : public LinearSolver {
       stats.relativeResidual = gmres_.residualNorm(A, b, x) / scale;
       const double stop = stoppingResidual(tolerance_, target, stats.relativeResidual);
       bool luFailed = false;
+      const int sweepThreads = threadCount();  // one fewer while an LU is made in the background
       auto precondition = [&](const auto& v, auto z) {  // columns of the GMRES work arrays
         const SingleThreadedScope serialBlas;
-        if (!lu_->lu.precondition(v.data(), z.data())) luFailed = true;
+        if (!lu_->lu.precondition(v.data(), z.data(), sweepThreads)) luFailed = true;
       };
       while (stats.relativeResidual > stop && stats.iterations < limit && !luFailed) {
         const int cycleIterations = gmres_.cycle(A, x, stop * scale, limit - stats.iterations, precondition);

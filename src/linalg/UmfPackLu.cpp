@@ -2,13 +2,19 @@
 
 #include <umfpack.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "core/Error.hpp"
 #include "core/Threads.hpp"
+#include "linalg/TwoWaySplit.hpp"
 
 namespace mlpgr::linalg::detail {
 
@@ -43,6 +49,7 @@ void UmfPackLu::freeNumeric() {
   if (numeric_ != nullptr) umfpack_di_free_numeric(&numeric_);
   numeric_ = nullptr;
   factorsCopied_ = false;  // the copy is of these factors
+  for (auto& rows : sweepRows_) rows.clear();
 }
 
 void UmfPackLu::freeSymbolic() {
@@ -54,8 +61,21 @@ bool UmfPackLu::analyse(const SparseMatrix& A) {
   freeNumeric();
   freeSymbolic();
   n_ = static_cast<int>(A.rows());
-  status_ = umfpack_di_symbolic(n_, n_, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), &symbolic_,
-                                control_, nullptr);
+  columnPart_.clear();
+  std::optional<TwoWaySplit> split;
+  if (splitOrdering_) split = twoWaySplit(A);
+  if (split) {  // the split's order for the columns, and the diagonal preferred as pivot
+    double control[kControlEntries];
+    std::copy(control_, control_ + kControlEntries, control);
+    control[UMFPACK_ORDERING] = UMFPACK_ORDERING_GIVEN;
+    control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+    status_ = umfpack_di_qsymbolic(n_, n_, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(),
+                                   split->order.data(), &symbolic_, control, nullptr);
+    columnPart_ = std::move(split->part);
+  } else {
+    status_ = umfpack_di_symbolic(n_, n_, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), &symbolic_,
+                                  control_, nullptr);
+  }
   if (status_ != UMFPACK_OK) {
     freeSymbolic();
     return false;
@@ -204,7 +224,39 @@ void UmfPackLu::copyFactors() {
     const double scale = rowScale[static_cast<std::size_t>(rowPivots_[k])];
     pivotRowScale_[k] = reciprocal != 0 ? scale : 1.0 / scale;
   }
+  planSweepsInTwo();
   factorsCopied_ = true;
+}
+
+void UmfPackLu::planSweepsInTwo() {
+  for (auto& rows : sweepRows_) rows.clear();
+  separatorStart_ = n_;
+  if (columnPart_.size() != static_cast<std::size_t>(n_)) return;
+  const auto n = static_cast<std::size_t>(n_);
+  std::vector<signed char> pivotPart(n);
+  for (std::size_t k = 0; k < n; ++k) pivotPart[k] = columnPart_[static_cast<std::size_t>(columnPivots_[k])];
+  const auto firstSeparator = std::find(pivotPart.begin(), pivotPart.end(), TwoWaySplit::Separator);
+  const auto start = static_cast<std::size_t>(firstSeparator - pivotPart.begin());
+  // Pivots delayed past the separator (numerical pivoting) are swept with it. Before it, no entry of
+  // L or U may link the halves, not even an explicit zero of a frontal matrix that held a separator
+  // row: each half's pivot rows only read their own half (and, in U, the separator). A pivot row of
+  // the other half (off-diagonal pivoting) fails at once.
+  for (std::size_t k = 0; k < start; ++k) {
+    if (columnPart_[static_cast<std::size_t>(rowPivots_[k])] != pivotPart[k]) return;
+    for (int p = lRowStart_[k]; p < lRowStart_[k + 1]; ++p)
+      if (pivotPart[static_cast<std::size_t>(lColumns_[static_cast<std::size_t>(p)])] != pivotPart[k]) return;
+    for (int p = uRowStart_[k]; p < uRowStart_[k + 1]; ++p) {
+      const auto j = static_cast<std::size_t>(uColumns_[static_cast<std::size_t>(p)]);
+      if (j < start && pivotPart[j] != pivotPart[k]) return;
+    }
+  }
+  for (std::size_t k = 0; k < start; ++k)
+    sweepRows_[pivotPart[k] == TwoWaySplit::First ? 0 : 1].push_back(static_cast<int>(k));
+  if (sweepRows_[0].empty() || sweepRows_[1].empty()) {
+    for (auto& rows : sweepRows_) rows.clear();
+    return;
+  }
+  separatorStart_ = static_cast<int>(start);
 }
 
 bool UmfPackLu::copyLower(int entries, int& reciprocal) {
@@ -241,16 +293,41 @@ void UmfPackLu::prepareApproximateSolves() {
   if (numeric_ != nullptr && !factorsCopied_) copyFactors();
 }
 
-void UmfPackLu::approximateSolve(const double* b, double* x) {
+void UmfPackLu::approximateSolve(const double* b, double* x, int threads) {
   if (!factorsCopied_) copyFactors();
   double* y = workspace_.data();
-  for (int k = 0; k < n_; ++k)  // L y = P R^-1 b, L by rows
+  const auto forward = [&](int k) {  // L y = P R^-1 b, L by rows
     y[k] = pivotRowScale_[k] * b[rowPivots_[k]] -
            sparseDot(lOffDiagonal_.data(), lColumns_.data(), lRowStart_[k], lRowStart_[k + 1], y);
-  for (int k = n_ - 1; k >= 0; --k)  // U z = y in place, U by rows (reads only: no store to wait on)
+  };
+  const auto backward = [&](int k) {  // U z = y in place, U by rows (reads only: no store to wait on)
     y[k] = (y[k] - sparseDot(uRowOffDiagonal_.data(), uColumns_.data(), uRowStart_[k], uRowStart_[k + 1], y)) /
            uDiagonal_[k];
-  for (int k = 0; k < n_; ++k) x[columnPivots_[k]] = y[k];
+    x[columnPivots_[k]] = y[k];
+  };
+  if (threads < 2 || !sweepsInTwo()) {
+    for (int k = 0; k < n_; ++k) forward(k);
+    for (int k = n_ - 1; k >= 0; --k) backward(k);
+    return;
+  }
+#pragma omp parallel num_threads(2)
+  {
+#ifdef _OPENMP
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+#else
+    const int team = 1, me = 0;
+#endif
+    for (int half = me; half < 2; half += team)
+      for (const int k : sweepRows_[half]) forward(k);
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int k = separatorStart_; k < n_; ++k) forward(k);
+      for (int k = n_ - 1; k >= separatorStart_; --k) backward(k);
+    }  // implied barrier: the halves' rows of U read the separator's z
+    for (int half = me; half < 2; half += team)
+      for (auto k = sweepRows_[half].rbegin(); k != sweepRows_[half].rend(); ++k) backward(*k);
+  }
 }
 
 }  // namespace mlpgr::linalg::detail

@@ -13,7 +13,10 @@
 // The copy keeps the off-diagonal entries in single precision (8 bytes per entry of L and U with
 // their indices, against UMFPACK's 12) next to UMFPACK's own factors; it is taken by
 // prepareApproximateSolves() or on the first approximateSolve() after a factorisation, so a solver that
-// factorises for every solve never pays it. Iterative refinement is off (Control[UMFPACK_IRSTEP] = 0):
+// factorises for every solve never pays it. An LU analysed with splitSweepsInTwo (a kept LU) has its
+// columns ordered so that the factors fall into two independent halves and a small separator
+// (TwoWaySplit.hpp); its sweeps then run the halves on two threads, with the same result bit for bit.
+// Iterative refinement is off (Control[UMFPACK_IRSTEP] = 0):
 // the callers check every residual themselves. Dimensionless: x has the units of b over those of A.
 #include <string>
 #include <vector>
@@ -41,8 +44,18 @@ class UmfPackLu {
   /// False without a factorisation or on an error.
   bool solve(const double* b, double* x);
   /// x ~ A^-1 b by sweeps over the single-precision copy of the factors (copied on the first call
-  /// after factorise()); its error relative to solve() is of the order of cond(A) 1e-7.
-  void approximateSolve(const double* b, double* x);
+  /// after factorise()); its error relative to solve() is of the order of cond(A) 1e-7. With
+  /// `threads` >= 2 and an LU whose analysis split the matrix in two (splitSweepsInTwo), the two
+  /// halves are swept side by side and the separator after (before, backwards); every entry is
+  /// computed as on one thread, so the result is the same bit for bit.
+  void approximateSolve(const double* b, double* x, int threads = 1);
+  /// Whether later analyses order the matrix for sweeps on two threads (TwoWaySplit.hpp: a long
+  /// domain's two halves independent, a small separator last), at a few per cent more fill. For an
+  /// LU kept for many sweeps (GMRES with a kept LU); off by default.
+  void splitSweepsInTwo(bool on) { splitOrdering_ = on; }
+  /// True when the copied factors are swept in two halves (an analysis that split, factors that kept
+  /// the halves apart: no pivot crossed between them).
+  bool sweepsInTwo() const { return !sweepRows_[0].empty(); }
   /// Takes the copy of the factors approximateSolve() sweeps over now (no-op when taken or when there
   /// is no factorisation), e.g. on the thread that factorised. L and U are copied side by side when
   /// the calling thread's OpenMP regions have two threads or more (16,845 rows: 15 against 20 ms).
@@ -54,6 +67,9 @@ class UmfPackLu {
 
  private:
   void copyFactors();
+  /// After copyFactors(): the pivots of each half that the sweeps may take on a thread of their own,
+  /// when the analysis split the matrix and the factors have no entry linking the two halves.
+  void planSweepsInTwo();
   /// The two halves of copyFactors(), independent: L with the permutations, U's diagonal and R (into
   /// workspace_); and U's off-diagonal entries, by rows. False when UMFPACK's read-back fails.
   bool copyLower(int entries, int& reciprocal);
@@ -80,6 +96,12 @@ class UmfPackLu {
   std::vector<int> rowPivots_, columnPivots_;  ///< P[k], Q[k]: original row / column of pivot k
   std::vector<double> pivotRowScale_;          ///< the factor of b[P[k]] in t[k] (R^-1)
   std::vector<double> workspace_;
+
+  // Sweeps in two halves (splitSweepsInTwo).
+  bool splitOrdering_ = false;
+  std::vector<signed char> columnPart_;  ///< TwoWaySplit::Part of each column (empty: no split)
+  std::vector<int> sweepRows_[2];        ///< the pivots before separatorStart_ of each half, ascending
+  int separatorStart_ = 0;               ///< pivots from here on are swept by one thread
 };
 
 }  // namespace mlpgr::linalg::detail

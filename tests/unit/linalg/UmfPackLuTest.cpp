@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
 #include "TestVectors.hpp"
 #include "core/Threads.hpp"
+#include "linalg/TwoWaySplit.hpp"
 
 namespace mlpgr::linalg::detail {
 namespace {
@@ -107,6 +109,95 @@ TEST(UmfPackLu, TheCopyOfTheFactorsIsTheSameOnOneThreadAndOnTwo) {
     answers.push_back(x);
   }
   EXPECT_EQ(answers[0], answers[1]);
+}
+
+/// A non-symmetric five-point matrix on an nx x nz grid (nx >> nz: a long tank), diagonally dominant.
+SparseMatrix longGridMatrix(int nx, int nz) {
+  std::vector<Eigen::Triplet<double>> entries;
+  const auto index = [nz](int i, int k) { return k + nz * i; };
+  for (int i = 0; i < nx; ++i)
+    for (int k = 0; k < nz; ++k) {
+      const int row = index(i, k);
+      entries.emplace_back(row, row, 4.5);
+      if (i > 0) entries.emplace_back(row, index(i - 1, k), -1.3);
+      if (i < nx - 1) entries.emplace_back(row, index(i + 1, k), -0.7);
+      if (k > 0) entries.emplace_back(row, index(i, k - 1), -1.1);
+      if (k < nz - 1) entries.emplace_back(row, index(i, k + 1), -0.9);
+    }
+  SparseMatrix A(nx * nz, nx * nz);
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  return A;
+}
+
+// The split of a 200 x 8 grid's graph: every column ordered once, the separator last, no entry of
+// A linking the two halves (the property the two-thread sweeps rely on), the halves within 40-60 %
+// and the separator one slice across (8 vertices). An arrow matrix (one row and column full) has no
+// small separator: no split.
+TEST(TwoWaySplit, SeparatesALongGridIntoTwoIndependentHalves) {
+  const SparseMatrix A = longGridMatrix(200, 8);
+  const auto split = twoWaySplit(A);
+  ASSERT_TRUE(split.has_value());
+  const auto n = static_cast<std::size_t>(A.rows());
+  std::vector<int> sorted = split->order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(sorted[k], static_cast<int>(k));
+  std::size_t separator = 0, first = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto part = split->part[static_cast<std::size_t>(split->order[k])];
+    if (part == TwoWaySplit::Separator) ++separator;
+    if (part == TwoWaySplit::First) ++first;
+    if (separator > 0) {
+      EXPECT_EQ(part, TwoWaySplit::Separator) << "a half's column after the separator";
+    }
+  }
+  EXPECT_EQ(separator, 8u);
+  EXPECT_GE(first, 4 * n / 10);
+  EXPECT_LE(first, 6 * n / 10);
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator entry(A, j); entry; ++entry) {
+      const auto a = split->part[static_cast<std::size_t>(entry.row())];
+      const auto b = split->part[static_cast<std::size_t>(j)];
+      EXPECT_FALSE(a != TwoWaySplit::Separator && b != TwoWaySplit::Separator && a != b)
+          << "entry (" << entry.row() << ", " << j << ") links the halves";
+    }
+  std::vector<Eigen::Triplet<double>> arrow;
+  for (int k = 0; k < 100; ++k) {
+    arrow.emplace_back(k, k, 200.0);
+    if (k > 0) arrow.emplace_back(0, k, 1.0), arrow.emplace_back(k, 0, 1.0);
+  }
+  SparseMatrix B(100, 100);
+  B.setFromTriplets(arrow.begin(), arrow.end());
+  B.makeCompressed();
+  EXPECT_FALSE(twoWaySplit(B).has_value());
+}
+
+// With splitSweepsInTwo the long grid's LU is swept in two halves on two threads: the answer is the
+// one-thread answer bit for bit (each entry computed alike), and solves the system to single
+// precision (bound 1e-6 as above). The square pivoting matrices are split too, and the factors are
+// checked before the halves are swept apart (with UMFPACK 5.7.9 the 900-row one keeps its halves
+// apart, the 3,600-row one pivots across them and is swept on one thread): either way the sweeps
+// solve the system.
+TEST(UmfPackLu, SweepsInTwoHalvesGiveTheOneThreadAnswer) {
+  for (const int size : {0, 30, 60}) {
+    const bool longGrid = size == 0;
+    const SparseMatrix A = longGrid ? longGridMatrix(200, 8) : scaledPivotingMatrix(size);
+    UmfPackLu lu;
+    lu.splitSweepsInTwo(true);
+    ASSERT_TRUE(lu.analyse(A));
+    ASSERT_TRUE(lu.factorise(A));
+    lu.prepareApproximateSolves();
+    if (longGrid) {
+      EXPECT_TRUE(lu.sweepsInTwo());
+    }
+    const Vector xExact = exactSolution(A.rows(), 0.9);
+    const Vector b = A * xExact;
+    Vector one(A.rows()), two(A.rows());
+    lu.approximateSolve(b.data(), one.data(), 1);
+    lu.approximateSolve(b.data(), two.data(), 2);
+    EXPECT_EQ(one, two);
+    EXPECT_LT(relativeError(two, xExact), 1e-6) << (longGrid ? "long grid" : "pivoting matrix") << size;
+  }
 }
 
 TEST(UmfPackLu, NumericallySingularMatrixFailsTheFactorisation) {
