@@ -278,7 +278,7 @@ class DirectSolver final : public LinearSolver {
         kept_(config),
         tolerance_(config.tolerance),
         reuse_(config.reuseFactorisation > 0),
-        background_(config.reuseFactorisation > 0 && config.backgroundFactorisation) {
+        background_(reuse_ && config.backgroundFactorisation) {
     lu_->lu.keepsItsLu(reuse_);
     spare_->lu.keepsItsLu(reuse_);
   }
@@ -465,7 +465,6 @@ class DirectSolver final : public LinearSolver {
       bool luFailed = false;
       const int sweepThreads = threadCount();  // one fewer while an LU is made in the background
       auto precondition = [&](const auto& v, auto z) {  // columns of the GMRES work arrays
-        const SingleThreadedScope serialBlas;
         if (!lu_->lu.precondition(v.data(), z.data(), sweepThreads)) luFailed = true;
       };
       while (stats.relativeResidual > stop && stats.iterations < limit && !luFailed) {

@@ -229,8 +229,7 @@ void UmfPackLu::copyFactors() {
 }
 
 void UmfPackLu::planSweepsInTwo() {
-  for (auto& rows : sweepRows_) rows.clear();
-  separatorStart_ = n_;
+  for (auto& rows : sweepRows_) rows.clear();  // until the plan below holds: one thread
   if (columnPart_.size() != static_cast<std::size_t>(n_)) return;
   const auto n = static_cast<std::size_t>(n_);
   std::vector<signed char> pivotPart(n);
@@ -250,12 +249,11 @@ void UmfPackLu::planSweepsInTwo() {
       if (j < start && pivotPart[j] != pivotPart[k]) return;
     }
   }
+  std::vector<int> halves[2];
   for (std::size_t k = 0; k < start; ++k)
-    sweepRows_[pivotPart[k] == TwoWaySplit::First ? 0 : 1].push_back(static_cast<int>(k));
-  if (sweepRows_[0].empty() || sweepRows_[1].empty()) {
-    for (auto& rows : sweepRows_) rows.clear();
-    return;
-  }
+    halves[pivotPart[k] == TwoWaySplit::First ? 0 : 1].push_back(static_cast<int>(k));
+  if (halves[0].empty() || halves[1].empty()) return;
+  for (int half = 0; half < 2; ++half) sweepRows_[half] = std::move(halves[half]);
   separatorStart_ = static_cast<int>(start);
 }
 
