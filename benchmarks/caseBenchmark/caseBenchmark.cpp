@@ -10,8 +10,9 @@
 //        caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0] [depth=1]
 // reuseFactorisation N > 0 (UMFPACK, KLU; key of system/mlpgrSolution) lets an LU serve up to N later
 // steps as the preconditioner of GMRES; the environment variable MLPGR_REUSE_ITERATIONS sets
-// reuseIterations (default 5) and MLPGR_BACKGROUND_FACTORISATION=no turns backgroundFactorisation off. Both modes then print the numeric factorisations of the timed steps
-// (the breakdown mode also counts the warm-up step's).
+// reuseIterations (default 5), MLPGR_BACKGROUND_FACTORISATION=no turns backgroundFactorisation off and
+// MLPGR_AMG_SMOOTHER sets BoomerAMG's smoother (GaussSeidel, symGaussSeidel). Both modes then print
+// the numeric factorisations of the timed steps (the breakdown mode also counts the warm-up step's).
 // The scaling mode runs the same tank at about N1, N2, ... particles (dx = sqrt(40 m^2 / N),
 // dt = dx / (5 m/s); with depth D [m] the tank is D deep and 40 m^2 / D long), each
 // size in a child process of its own so that its peak memory is its own, without output, and fits
@@ -110,6 +111,8 @@ method::FluidConfig makeConfig(const std::string& solverWord, const std::string&
     config.solution.solver.reuseIterations = std::atoi(iterations);
   if (const char* background = std::getenv("MLPGR_BACKGROUND_FACTORISATION"))
     config.solution.solver.backgroundFactorisation = std::string(background) != "no";
+  if (const char* smoother = std::getenv("MLPGR_AMG_SMOOTHER"))
+    config.solution.solver.amgSmoother = linalg::amgSmootherFromWord(smoother);
   if (basis != "linear" && basis != "quadratic")
     throw InputError("basis '" + basis + "' is not a valid choice; expected one of linear, quadratic");
   if (basis == "quadratic") {
@@ -319,8 +322,9 @@ void printUsage() {
       "[basis=linear|quadratic] [reuseFactorisation=0]\n"
       "       caseBenchmark -scaling N1,N2,... [steps=3] [solver] [basis] [reuseFactorisation=0] [depth=1]\n"
       "reuseFactorisation N > 0 (UMFPACK, KLU): an LU preconditions GMRES for up to N later steps\n"
-      "(MLPGR_REUSE_ITERATIONS sets reuseIterations, default 5). BiCGSTAB/BoomerAMG: BoomerAMG with\n"
-      "krylovSolver BiCGSTAB (BoomerAMG alone: GMRES).\n"
+      "(MLPGR_REUSE_ITERATIONS sets reuseIterations, default 5; MLPGR_AMG_SMOOTHER BoomerAMG's smoother:\n"
+      "GaussSeidel, symGaussSeidel). BiCGSTAB/BoomerAMG: BoomerAMG with krylovSolver BiCGSTAB (BoomerAMG\n"
+      "alone: GMRES).\n"
       "Prints microseconds per particle-step with the breakdown and the peak memory; -scaling runs the\n"
       "tank at about N1, N2, ... particles (each in a child process, no output) and fits the growth\n"
       "exponent of the step time; depth [m] makes the tank that deep and 40 m^2 / depth long (the same\n"

@@ -392,6 +392,12 @@ class BoomerAmgSolver final : public LinearSolver {
 
   std::string name() const override { return name_; }
 
+  /// Its coarse operators P^T A P add fine rows: on the raw MLPG_R rows (inner rows of order -16/dx^2,
+  /// Neumann rows of order +1/dx) the wall and plate rows are lost in their sums. elasticGate's impact
+  /// (t = 0.05 s, tolerance 1e-10): 29 GMRES iterations per solve raw, 16 equilibrated (11 against 20
+  /// with smoother symGaussSeidel).
+  bool wantsEquilibratedRows() const override { return true; }
+
   void startAfresh() override {
     kept_.renewNext();  // a kept hierarchy serves no later matrix
     pattern_.clear();

@@ -97,6 +97,10 @@ class LinearSolver {
   /// startAfresh() will come after `computes` more compute() calls, the next one included (0: not
   /// known). A set-up due for renewal may then serve on instead of being renewed for a few calls.
   virtual void expectStartAfresh(long long computes) { (void)computes; }
+  /// Whether this backend converges better on rows of one scale and sign (PressureEquationSettings::
+  /// equilibrateRows; the answer is the same). BoomerAMG: yes. The direct solvers scale the rows
+  /// themselves, and GMRES's tolerance on a kept LU was chosen on the assembled rows: no.
+  virtual bool wantsEquilibratedRows() const { return false; }
 
   /// Symbolic analyses and numeric factorisations (preconditioner builds for Krylov solvers) done
   /// by compute() so far: an unchanged sparsity pattern skips the analysis, solve() does neither

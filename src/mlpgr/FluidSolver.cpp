@@ -116,12 +116,13 @@ void FluidSolver::initialise() {
   pe.mlsSupport = s.mlsSupport;
   pe.rho = config_.physical.rho;
   pe.densityWeight = config_.schemes.densityWeight;
+  linearSolver_ = linalg::makeLinearSolver(config_.solution.solver);
+  pe.equilibrateRows = linearSolver_->wantsEquilibratedRows();
   equation_ = std::make_unique<PressureEquation>(pe);
   ShiftingSettings shifting;
   shifting.coefficient = s.particleShifting;
   shifting.support = s.gradientSupport;
   shifting_ = std::make_unique<ParticleShifting>(shifting);
-  linearSolver_ = linalg::makeLinearSolver(config_.solution.solver);
   tNeighbours_ = timing_.phase("neighbours");
   tSurface_ = timing_.phase("surface");
   tAssembly_ = timing_.phase("assembly");

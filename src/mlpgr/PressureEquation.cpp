@@ -167,15 +167,30 @@ double PressureEquation::dummyRhs(std::size_t i, const particles::ParticleSet& s
   return (positions[i] - positions[p]).dot(set.normal[p]) * neumannRhs(p, set, uStar, boundaryVelocity, dt);
 }
 
+double PressureEquation::equilibrate(std::size_t row, const int* columns, double* values, std::int32_t count,
+                                     double& rhs) const {
+  if (!settings_.equilibrateRows) return 1.0;
+  double squares = 0.0, diagonal = 0.0;
+  for (std::int32_t k = 0; k < count; ++k) {
+    squares += values[k] * values[k];
+    if (columns[k] == static_cast<int>(row)) diagonal = values[k];
+  }
+  if (squares == 0.0) return 1.0;  // an all-zero row stays as it is (singular either way)
+  const double scale = (diagonal < 0.0 ? -1.0 : 1.0) / std::sqrt(squares);
+  for (std::int32_t k = 0; k < count; ++k) values[k] *= scale;
+  rhs *= scale;
+  return scale;
+}
+
 void PressureEquation::updateBoundaryRhs(const particles::ParticleSet& set,
                                          const std::vector<Vec2>& positions, const std::vector<Vec2>& uStar,
                                          const std::vector<Vec2>& boundaryVelocity, double dt) {
   for (std::size_t i = 0; i < set.size(); ++i) {
     const auto row = static_cast<Eigen::Index>(i);
     if (rowType_[i] == RowType::Neumann)
-      rhs_[row] = neumannRhs(i, set, uStar, boundaryVelocity, dt);
+      rhs_[row] = rowScale_[i] * neumannRhs(i, set, uStar, boundaryVelocity, dt);
     else if (rowType_[i] == RowType::Dummy && matrix_.rowSize(i) > 0)
-      rhs_[row] = dummyRhs(i, set, positions, uStar, boundaryVelocity, dt);
+      rhs_[row] = rowScale_[i] * dummyRhs(i, set, positions, uStar, boundaryVelocity, dt);
   }
 }
 
@@ -201,6 +216,7 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
     return std::max<std::size_t>(neighbours.count(i), 1);
   });
   rhs_.resize(static_cast<Eigen::Index>(n));
+  rowScale_.resize(n);
   std::size_t lowerOrder = 0, shepard = 0, empty = 0;
 #pragma omp parallel reduction(+ : lowerOrder, shepard, empty)
   {
@@ -238,6 +254,7 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
         val[count++] = 1.0;
         rhs = 0.0;
       }
+      rowScale_[i] = equilibrate(i, col, val, count, rhs);
       matrix_.setRowSize(i, count);
       rhs_[static_cast<Eigen::Index>(i)] = rhs;
     }

@@ -32,6 +32,11 @@ struct PressureEquationSettings {
   /// alpha of paper Eq. 9: weight of the density-invariance source alpha rho (1 - n*/n0) / dt^2
   /// against (1 - alpha) (rho/dt) div u*; 0 is the paper's choice (pure velocity divergence).
   double densityWeight = 0.0;
+  /// Each row and its B divided by the row's 2-norm, signed so that the diagonal is positive (the
+  /// same p): inner rows [Pa/m^2] with a negative diagonal of order 16/dx^2 and Neumann rows [Pa/m]
+  /// with a positive one of order 1/dx then weigh alike. For BoomerAMG, whose Galerkin coarse
+  /// operators add fine rows (LinearSolver::wantsEquilibratedRows).
+  bool equilibrateRows = false;
 };
 
 /// Counts of the interpolation quality per assembly (a quality signal for the log).
@@ -74,6 +79,8 @@ class PressureEquation {
   const linalg::AssembledMatrix& matrix() const { return matrix_; }
   const linalg::Vector& rhs() const { return rhs_; }
   const std::vector<RowType>& rowTypes() const { return rowType_; }
+  /// The factor each row of A and B was multiplied by (1 without equilibrateRows).
+  const std::vector<double>& rowScales() const { return rowScale_; }
   const AssemblyStats& stats() const { return stats_; }
 
  private:
@@ -97,11 +104,15 @@ class PressureEquation {
   /// B of a dummy row: p_d - p_parent = (r_d - r_p).n_p times the parent's Neumann gradient.
   double dummyRhs(std::size_t i, const particles::ParticleSet& set, const std::vector<Vec2>& positions,
                   const std::vector<Vec2>& uStar, const std::vector<Vec2>& boundaryVelocity, double dt) const;
+  /// equilibrateRows: divides the row's `count` values and its B by the row's 2-norm, with the sign
+  /// of its diagonal (entry `row`); returns the factor (1 without equilibrateRows).
+  double equilibrate(std::size_t row, const int* columns, double* values, std::int32_t count, double& rhs) const;
 
   PressureEquationSettings settings_;
   MlsShapeFunctions mls_;
   std::vector<Vec2> circle_;  ///< unit vectors e_k = (cos 2 pi k / K, sin 2 pi k / K) of the Rankine circle
   std::vector<RowType> rowType_;
+  std::vector<double> rowScale_;  ///< equilibrateRows: 1 / |row|_2, signed by the diagonal; else 1
   const std::uint8_t* active_ = nullptr;
   // Rows written in parallel into slots of the most entries each row can take (assemble()), then
   // compacted in place (the only copy of A: the direct solvers' column-major form is built from it on
