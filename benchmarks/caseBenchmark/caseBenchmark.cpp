@@ -394,5 +394,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "caseBenchmark: %s\n", error.what());
     printUsage();
     return 1;
+  } catch (const std::exception& error) {  // a solve that fails (NumericalError), a file not written
+    std::fprintf(stderr, "caseBenchmark: the run stopped: %s\n", error.what());
+    return 1;
   }
 }

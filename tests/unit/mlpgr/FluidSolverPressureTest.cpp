@@ -6,11 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../../support/TankParticles.hpp"
+#include "core/Error.hpp"
+#include "core/Log.hpp"
 #include "linalg/LinearSolver.hpp"
 #include "mlpgr/FluidSolver.hpp"
 
@@ -24,21 +28,27 @@ std::vector<SolverKind> solversToTest() {
   if (linalg::boomerAmgAvailable()) kinds.push_back(SolverKind::BoomerAmg);
   return kinds;
 }
-}  // namespace
 
-class FluidSolverPressure : public ::testing::TestWithParam<SolverKind> {};
-
-TEST_P(FluidSolverPressure, FreeSurfaceAndDryParticlesCarryExactlyZero) {
-  constexpr double dx = 0.05, depth = 0.5, width = 1.0, dt = 0.01;
+/// A still tank with a strong sloshing velocity field on its inner particles (a potential flow, 1.2 m/s
+/// at the top corners of a 1 m tank), so that the surface moves, the matrix changes from step to step
+/// and a kept LU lags behind it.
+particles::ParticleSet sloshingTank(double width, double depth, double dx) {
   auto set = testsupport::stillTank(width, depth, dx, 4);
-  // A strong sloshing velocity field (a potential flow, 1.2 m/s at the top corners), so that the
-  // surface moves, the matrix changes from step to step and a kept LU lags behind it.
   for (std::size_t i = 0; i < set.size(); ++i)
     if (set.kind[i] == particles::Kind::Inner) {
       const Vec2& x = set.position[i];
       set.velocity[i] = 0.5 * Vec2(std::sin(M_PI * x.x() / width) * std::cosh(M_PI * x.y() / width),
                                    -std::cos(M_PI * x.x() / width) * std::sinh(M_PI * x.y() / width));
     }
+  return set;
+}
+}  // namespace
+
+class FluidSolverPressure : public ::testing::TestWithParam<SolverKind> {};
+
+TEST_P(FluidSolverPressure, FreeSurfaceAndDryParticlesCarryExactlyZero) {
+  constexpr double dx = 0.05, depth = 0.5, width = 1.0, dt = 0.01;
+  auto set = sloshingTank(width, depth, dx);
   method::FluidConfig config;
   config.solution.solver.kind = GetParam();
   config.solution.solver.tolerance = 1e-6;
@@ -118,4 +128,55 @@ TEST(FluidSolverCavitation, ParticlesBelowTheCavitationPressureBecomeSurfaceAndT
   EXPECT_EQ(unguarded->lastStep().cavitated, 0u);
   // The pressure solved again with those particles at p = 0 is everywhere above the first one's low.
   for (std::size_t i = 0; i < after.size(); ++i) EXPECT_GT(after.pressure[i], lowest) << "particle " << i;
+}
+
+// The start-up warning for mlsBasis quadratic with BoomerAMG, and the fact it warns of. On a still
+// tank with a sloshing u* (dx = 0.025 m; the quadratic basis with its support 2.6 dx) BoomerAMG's
+// first solve takes more than 5 times the GMRES iterations it takes on the linear basis's rows
+// (measured 234 against 16) or fails (a NumericalError: a non-finite iterate on caseBenchmark's
+// hump tank), where UMFPACK solves the same rows. No warning with the linear basis or with UMFPACK.
+// If BoomerAMG ever solves these rows as well as the linear ones, the second check fails and the
+// warning is to go.
+TEST(FluidSolverBasisWarning, QuadraticBasisWithBoomerAmgWarnsAndConvergesPoorly) {
+  if (!linalg::boomerAmgAvailable()) GTEST_SKIP() << "built without hypre";
+  constexpr double dx = 0.025, depth = 0.5, width = 1.0, dt = 0.01;
+  const auto makeSolver = [&](method::MlsBasis basis, SolverKind kind) {
+    auto set = sloshingTank(width, depth, dx);
+    method::FluidConfig config;
+    config.schemes.basis = basis;
+    config.schemes.mlsSupport = basis == method::MlsBasis::Quadratic ? 2.6 : 2.1;
+    config.solution.solver.kind = kind;
+    return std::make_unique<method::FluidSolver>(std::move(set), dx, config);
+  };
+  const auto warningsOf = [&](method::MlsBasis basis, SolverKind kind) {
+    std::ostringstream warnings;
+    Log::setWarningStream(&warnings);
+    auto solver = makeSolver(basis, kind);
+    Log::setWarningStream(nullptr);
+    return warnings.str();
+  };
+  EXPECT_NE(warningsOf(method::MlsBasis::Quadratic, SolverKind::BoomerAmg).find("mlsBasis quadratic"),
+            std::string::npos);
+  EXPECT_EQ(warningsOf(method::MlsBasis::Linear, SolverKind::BoomerAmg).find("mlsBasis"), std::string::npos);
+  EXPECT_EQ(warningsOf(method::MlsBasis::Quadratic, SolverKind::UmfPack).find("mlsBasis"), std::string::npos);
+
+  std::ostringstream quiet;  // the dx/dt warning
+  Log::setWarningStream(&quiet);
+  const auto firstSolveIterations = [&](method::MlsBasis basis, SolverKind kind) {
+    auto solver = makeSolver(basis, kind);
+    solver->beginStep(0.0, dt);
+    solver->solvePressure();
+    return solver->lastStep().solve.iterations;
+  };
+  EXPECT_NO_THROW(firstSolveIterations(method::MlsBasis::Quadratic, SolverKind::UmfPack));
+  const int linear = firstSolveIterations(method::MlsBasis::Linear, SolverKind::BoomerAmg);
+  try {
+    const int quadratic = firstSolveIterations(method::MlsBasis::Quadratic, SolverKind::BoomerAmg);
+    std::printf("GMRES/BoomerAMG iterations of the first solve: linear basis %d, quadratic %d\n", linear,
+                quadratic);
+    EXPECT_GT(quadratic, 5 * linear);
+  } catch (const NumericalError& error) {
+    std::printf("GMRES/BoomerAMG on the quadratic basis: %s\n", error.what());
+  }
+  Log::setWarningStream(nullptr);
 }
