@@ -94,7 +94,7 @@ const std::vector<CostSample>& samplesOf(CostTable table) {
 /// One coupling iteration after the first as a share of the one-thread fluid step, and where it was
 /// measured: the slope of each coupled step's wall time against its iterations (least squares over
 /// the steps of the full 1-thread template run, the first and the written steps left out, by
-/// utilities/couplingSolves/couplingSolves.py; 2026-12-22, BoomerAMG's on equilibrated rows 2026-12-24).
+/// utilities/couplingSolves/couplingSolves.py; 2026-12-22, BoomerAMG's on equilibrated rows 2026-12-24/25).
 struct CouplingShare {
   double share;
   const char* source;
@@ -105,8 +105,8 @@ CouplingShare couplingShareOf(CostTable table) {
     case CostTable::DirectLuReused:
       return {0.045, "measured 4.5 % on initialElevationElasticPlate with reuseFactorisation 10"};
     case CostTable::Multigrid:
-      return {0.21, "measured 21 % on initialElevationElasticPlate and 16-28 % on breakingWaveElasticPlate "
-                    "(17,629 particles, a kept AMG hierarchy) with BoomerAMG"};
+      return {0.25, "measured with BoomerAMG 21 % on initialElevationElasticPlate, 16-28 % on "
+                    "breakingWaveElasticPlate at 17,629 particles and 23-30 % at 86,596 (a kept AMG hierarchy)"};
     case CostTable::DirectLu: break;
   }
   return {0.05,
