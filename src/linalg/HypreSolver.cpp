@@ -481,9 +481,13 @@ class BoomerAmgSolver final : public LinearSolver {
       HypreVector& v;
       ~Detach() { v.attach(nullptr); }
     } detach{rhs_};
+    // GMRES runs one restart cycle a pass, so that an iterate gone non-finite (a V-cycle that
+    // overflows) stops the solve after one cycle rather than after maxIterations: hypre's GMRES does
+    // not test its residual norm for NaN. A pass ends where hypre would restart anyway.
+    const int passLimit = config_.amgKrylov == AmgKrylov::Gmres ? config_.gmresRestart : config.maxIterations;
     return iterateToTolerance(rows_, b, x, config, target, name_,
                               [&](int remaining, double, double stop, Vector& guess) {
-      return runKrylov(remaining, stop, guess);
+      return runKrylov(std::min(remaining, passLimit), stop, guess);
     });
   }
 

@@ -124,13 +124,15 @@ inline double stoppingResidual(double tolerance, const SolveTarget& target, doub
 /// `remaining` iterations, given the current relative residual and the one to stop at; returns the
 /// iterations it took, 0 when it sees nothing left to do) until |A x - b| / |b| <= stop or
 /// config.maxIterations are used; stop = stoppingResidual(config.tolerance, target, initial residual).
-/// Throws krylovNotConverged() when the iterate is not finite or stop is not reached.
+/// Throws krylovNotConverged() when b, the guess or an iterate is not finite or stop is not reached.
 /// Matrix: SparseMatrix or CsrView.
 template <class Matrix, class Pass>
 SolveStats iterateToTolerance(const Matrix& A, const Vector& b, Vector& x, const LinearSolverConfig& config,
                               const SolveTarget& target, const std::string& solverName, Pass&& pass) {
   SolveStats stats;
   stats.relativeResidual = relativeResidual(A, x, b);
+  if (!std::isfinite(stats.relativeResidual))  // else NaN > stop is false: "converged" with x untouched
+    throw krylovNotConverged(solverName, config, stats, "the right-hand side or the guess is not finite");
   LinearSolverConfig stopping = config;  // what the messages quote
   stopping.tolerance = stoppingResidual(config.tolerance, target, stats.relativeResidual);
   const double stop = stopping.tolerance;

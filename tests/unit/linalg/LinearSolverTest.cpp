@@ -1285,5 +1285,51 @@ TEST(LinearSolverConfig, KrylovSolverBiCgStabWithoutBoomerAmgIsAnInputError) {
   EXPECT_EQ(amgKrylovProblem(config), "");
 }
 
+// A diagonal of 1e-300 passes the zero-diagonal check, but the Gauss-Seidel sweeps divide by it and
+// the V-cycles overflow: the iterate goes non-finite. hypre's GMRES does not notice (it ran all 1000
+// iterations before passes were cut at its restart length); the solve must stop after one restart
+// cycle (gmresRestart 50) with the iterate named as the cause.
+TEST_F(BoomerAmg, NonFiniteIterateStopsTheSolveWithinOneRestartCycle) {
+  SparseMatrix A = convectionDiffusion(20);
+  A.coeffRef(5, 5) = 1e-300;
+  LinearSolverConfig config = boomerAmgConfig();
+  ASSERT_EQ(config.maxIterations, 1000);
+  ASSERT_EQ(config.gmresRestart, 50);
+  auto solver = makeLinearSolver(config);
+  solver->compute(A);
+  Vector x;
+  try {
+    solver->solve(A * exactSolution(A.rows()), x);
+    FAIL() << "expected NumericalError";
+  } catch (const NumericalError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("the iterate is not finite after "), std::string::npos) << message;
+    const int iterations = std::stoi(message.substr(message.find(" after ") + 7));
+    EXPECT_GE(iterations, 1) << message;
+    EXPECT_LE(iterations, config.gmresRestart) << message;
+  }
+}
+
+// A NaN in b gives a NaN relative residual, and "NaN > tolerance" is false: the Krylov backends once
+// returned "converged" after 0 iterations with x = 0 (measured). They must throw instead.
+TEST(KrylovNonFiniteInput, NaNInTheRightHandSideIsAnErrorNotAConvergedSolve) {
+  const SparseMatrix A = convectionDiffusion(20);
+  const auto kinds = availableKinds({SolverKind::BiCgStab, SolverKind::Gmres, SolverKind::BoomerAmg});
+  for (const SolverKind kind : kinds) {
+    auto solver = makeLinearSolver(configFor(kind));
+    solver->compute(A);
+    Vector b = A * exactSolution(A.rows());
+    b[3] = std::nan("");
+    Vector x;
+    try {
+      solver->solve(b, x);
+      ADD_FAILURE() << solverKindWords().at(static_cast<std::size_t>(kind)) << ": expected NumericalError";
+    } catch (const NumericalError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find("the right-hand side or the guess is not finite"), std::string::npos) << message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mlpgr::linalg
