@@ -270,6 +270,21 @@ SolutionSettings readSolution(const io::Dictionary& dict, io::Diagnostics& diagn
   return s;
 }
 
+/// mlsBasis quadratic (mlpgrSchemes) with pressureSolver BoomerAMG (mlpgrSolution): a warning at the
+/// pressureSolver entry, so that checkCase reports it too. Measured where the warning says (test
+/// FluidSolverBasisWarning).
+void warnIfAmgOnQuadraticBasis(const FluidConfig& config, const io::Dictionary& solution,
+                               io::Diagnostics& diagnostics) {
+  if (config.schemes.basis != MlsBasis::Quadratic || config.solution.solver.kind != linalg::SolverKind::BoomerAmg)
+    return;
+  const io::Entry* entry = solution.findEntry("pressureSolver");
+  diagnostics.warning(entry ? entry->position : solution.position(),
+                      "mlsBasis quadratic with pressureSolver BoomerAMG: the AMG converges poorly or not at "
+                      "all on the quadratic basis's rows (206 GMRES iterations for a still tank's first solve "
+                      "against 16 on the linear basis; a non-finite iterate on the tank of caseBenchmark 3 "
+                      "BoomerAMG 0.05 quadratic); UMFPACK, KLU, GMRES and BiCGSTAB solve them");
+}
+
 }  // namespace
 
 FluidConfig readFluidConfig(const std::filesystem::path& caseDir, io::Diagnostics& diagnostics,
@@ -291,6 +306,7 @@ FluidConfig readFluidConfig(const std::filesystem::path& caseDir, io::Diagnostic
   config.physical = readPhysical(*physical, diagnostics, settings);
   config.schemes = readSchemes(*schemes, diagnostics, settings);
   config.solution = readSolution(*solution, diagnostics, settings);
+  warnIfAmgOnQuadraticBasis(config, *solution, diagnostics);
   dictionaries.push_back(physical);
   dictionaries.push_back(schemes);
   dictionaries.push_back(solution);

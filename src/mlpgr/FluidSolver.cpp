@@ -55,17 +55,6 @@ std::size_t closePairMoves(const particles::ParticleSet& set, const particles::N
   return pairs;
 }
 
-/// BoomerAMG on the quadratic basis's pressure rows: measured where the warning says (test
-/// FluidSolverBasisWarning).
-void warnIfAmgOnQuadraticBasis(const FluidConfig& config) {
-  if (config.schemes.basis != MlsBasis::Quadratic || config.solution.solver.kind != linalg::SolverKind::BoomerAmg)
-    return;
-  Log::warning("mlsBasis quadratic with pressureSolver BoomerAMG: the AMG converges poorly or not at all "
-               "on the quadratic basis's rows (234 GMRES iterations for a still tank's first solve against "
-               "16 on the linear basis; a non-finite iterate on the tank of caseBenchmark 3 BoomerAMG 0.05 "
-               "quadratic); UMFPACK, KLU, GMRES and BiCGSTAB solve them");
-}
-
 }  // namespace
 
 std::unique_ptr<solvers::SolverModule> makeFluidSolver() { return std::make_unique<FluidSolver>(); }
@@ -129,7 +118,6 @@ void FluidSolver::initialise() {
   pe.densityWeight = config_.schemes.densityWeight;
   linearSolver_ = linalg::makeLinearSolver(config_.solution.solver);
   pe.equilibrateRows = linearSolver_->wantsEquilibratedRows();
-  warnIfAmgOnQuadraticBasis(config_);
   equation_ = std::make_unique<PressureEquation>(pe);
   ShiftingSettings shifting;
   shifting.coefficient = s.particleShifting;

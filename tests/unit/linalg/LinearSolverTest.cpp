@@ -65,6 +65,19 @@ std::string kindName(const ::testing::TestParamInfo<SolverKind>& param) {
   return solverKindWords().at(static_cast<std::size_t>(param.param));
 }
 
+/// The message of the NumericalError that solving A x = b from x = 0 must throw; a test failure and
+/// "" when the solve returns.
+std::string solveErrorOf(LinearSolver& solver, const Vector& b) {
+  Vector x;
+  try {
+    solver.solve(b, x);
+  } catch (const NumericalError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << solver.name() << ": expected NumericalError";
+  return "";
+}
+
 /// A solve with SolveTarget relTol 0.01 from a guess whose relative residual is r0 (about 1e-4, as a
 /// coupling re-solve after the plate moved): it must stop with a residual at most 0.01 r0 (the
 /// target), above the tolerance 1e-10 and in fewer iterations than the solve to the tolerance from
@@ -669,15 +682,9 @@ TEST_P(KrylovBackend, NonConvergenceWithinMaxIterationsThrows) {
   config.ilutFillFactor = 1;
   auto solver = makeLinearSolver(config);
   solver->compute(A);
-  Vector x;
-  try {
-    solver->solve(A * exactSolution(A.rows()), x);
-    FAIL() << "expected non-convergence";
-  } catch (const NumericalError& error) {
-    const std::string message = error.what();
-    EXPECT_NE(message.find("not converged after 1 iterations"), std::string::npos) << message;
-    EXPECT_NE(message.find("relative residual"), std::string::npos) << message;
-  }
+  const std::string message = solveErrorOf(*solver, A * exactSolution(A.rows()));
+  EXPECT_NE(message.find("not converged after 1 iterations"), std::string::npos) << message;
+  EXPECT_NE(message.find("relative residual"), std::string::npos) << message;
 }
 
 TEST_P(KrylovBackend, ExactInitialGuessNeedsNoIteration) {
@@ -1297,17 +1304,11 @@ TEST_F(BoomerAmg, NonFiniteIterateStopsTheSolveWithinOneRestartCycle) {
   ASSERT_EQ(config.gmresRestart, 50);
   auto solver = makeLinearSolver(config);
   solver->compute(A);
-  Vector x;
-  try {
-    solver->solve(A * exactSolution(A.rows()), x);
-    FAIL() << "expected NumericalError";
-  } catch (const NumericalError& error) {
-    const std::string message = error.what();
-    EXPECT_NE(message.find("the iterate is not finite after "), std::string::npos) << message;
-    const int iterations = std::stoi(message.substr(message.find(" after ") + 7));
-    EXPECT_GE(iterations, 1) << message;
-    EXPECT_LE(iterations, config.gmresRestart) << message;
-  }
+  const std::string message = solveErrorOf(*solver, A * exactSolution(A.rows()));
+  ASSERT_NE(message.find("the iterate is not finite after "), std::string::npos) << message;
+  const int iterations = std::stoi(message.substr(message.find(" after ") + 7));
+  EXPECT_GE(iterations, 1) << message;
+  EXPECT_LE(iterations, config.gmresRestart) << message;
 }
 
 // A NaN in b gives a NaN relative residual, and "NaN > tolerance" is false: the Krylov backends once
@@ -1320,14 +1321,8 @@ TEST(KrylovNonFiniteInput, NaNInTheRightHandSideIsAnErrorNotAConvergedSolve) {
     solver->compute(A);
     Vector b = A * exactSolution(A.rows());
     b[3] = std::nan("");
-    Vector x;
-    try {
-      solver->solve(b, x);
-      ADD_FAILURE() << solverKindWords().at(static_cast<std::size_t>(kind)) << ": expected NumericalError";
-    } catch (const NumericalError& error) {
-      const std::string message = error.what();
-      EXPECT_NE(message.find("the right-hand side or the guess is not finite"), std::string::npos) << message;
-    }
+    const std::string message = solveErrorOf(*solver, b);
+    EXPECT_NE(message.find("the right-hand side or the guess is not finite"), std::string::npos) << message;
   }
 }
 

@@ -23,12 +23,15 @@ struct ReadResult {
   io::Diagnostics diagnostics;
 };
 
-/// Reads a case whose only dictionary is system/mlpgrSolution with the given entries.
-ReadResult readSolution(const std::string& name, const std::string& entries) {
+/// Reads a case whose dictionaries are system/mlpgrSolution with the given entries and, if
+/// `schemeEntries` is not empty, system/mlpgrSchemes with those.
+ReadResult readSolution(const std::string& name, const std::string& entries,
+                        const std::string& schemeEntries = "") {
   const fs::path dir = fs::temp_directory_path() / ("mlpgrSolutionDictionaryTest_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir / "system");
   std::ofstream(dir / "system" / "mlpgrSolution") << entries;
+  if (!schemeEntries.empty()) std::ofstream(dir / "system" / "mlpgrSchemes") << schemeEntries;
   ReadResult r;
   std::vector<io::EffectiveSetting> settings;
   std::vector<std::shared_ptr<io::Dictionary>> dictionaries;
@@ -89,6 +92,31 @@ TEST(SolutionDictionary, ASmootherWithADirectSolverOrMisspeltIsAnErrorAtTheKey) 
                         "symGaussSeidel; did you mean 'symGaussSeidel'?"),
             std::string::npos)
       << errors;
+}
+
+/// Texts of the reader's warnings, one per line.
+std::string warningsOf(const ReadResult& r) {
+  std::string text;
+  for (const auto& warning : r.diagnostics.warnings()) text += warning.text + "\n";
+  return text;
+}
+
+// The quadratic basis with BoomerAMG, on whose rows the AMG converges poorly or not at all (the fact:
+// test FluidSolverBasisWarning), is a warning at the pressureSolver entry, so that checkCase shows it
+// before a run; not an error (it may converge). Neither the linear basis with BoomerAMG nor the
+// quadratic basis with UMFPACK is warned of.
+TEST(SolutionDictionary, QuadraticBasisWithBoomerAmgIsWarnedOfAtPressureSolver) {
+  const ReadResult amgQuadratic =
+      readSolution("amgQuadratic", "tolerance 1e-8;\npressureSolver BoomerAMG;\n", "mlsBasis quadratic;\n");
+  EXPECT_FALSE(amgQuadratic.diagnostics.hasErrors()) << amgQuadratic.diagnostics.format();
+  const std::string warnings = warningsOf(amgQuadratic);
+  EXPECT_NE(warnings.find("mlpgrSolution:2: mlsBasis quadratic with pressureSolver BoomerAMG: the AMG converges "
+                          "poorly or not at all"),
+            std::string::npos)
+      << warnings;
+  EXPECT_EQ(warningsOf(readSolution("amgLinear", "pressureSolver BoomerAMG;\n", "mlsBasis linear;\n")), "");
+  EXPECT_EQ(warningsOf(readSolution("umfpackQuadratic", "pressureSolver UMFPACK;\n", "mlsBasis quadratic;\n")),
+            "");
 }
 
 }  // namespace

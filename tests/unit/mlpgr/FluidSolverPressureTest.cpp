@@ -130,14 +130,15 @@ TEST(FluidSolverCavitation, ParticlesBelowTheCavitationPressureBecomeSurfaceAndT
   for (std::size_t i = 0; i < after.size(); ++i) EXPECT_GT(after.pressure[i], lowest) << "particle " << i;
 }
 
-// The start-up warning for mlsBasis quadratic with BoomerAMG, and the fact it warns of. On a still
+// The fact the case reader's warning for mlsBasis quadratic with BoomerAMG states (the warning
+// itself: test SolutionDictionary.QuadraticBasisWithBoomerAmgIsWarnedOfAtPressureSolver). On a still
 // tank with a sloshing u* (dx = 0.025 m; the quadratic basis with its support 2.6 dx) BoomerAMG's
 // first solve takes more than 5 times the GMRES iterations it takes on the linear basis's rows
-// (measured 234 against 16) or fails (a NumericalError: a non-finite iterate on caseBenchmark's
-// hump tank), where UMFPACK solves the same rows. No warning with the linear basis or with UMFPACK.
-// If BoomerAMG ever solves these rows as well as the linear ones, the second check fails and the
-// warning is to go.
-TEST(FluidSolverBasisWarning, QuadraticBasisWithBoomerAmgWarnsAndConvergesPoorly) {
+// (measured 206 against 16; 234 before the GMRES passes were cut at its restart length) or fails (a
+// NumericalError: a non-finite iterate on caseBenchmark's hump tank), where UMFPACK solves the same
+// rows. If BoomerAMG ever solves these rows as well as the
+// linear ones, this test fails and the warning is to go.
+TEST(FluidSolverBasisWarning, BoomerAmgConvergesPoorlyOnTheQuadraticBasis) {
   if (!linalg::boomerAmgAvailable()) GTEST_SKIP() << "built without hypre";
   constexpr double dx = 0.025, depth = 0.5, width = 1.0, dt = 0.01;
   const auto makeSolver = [&](method::MlsBasis basis, SolverKind kind) {
@@ -148,18 +149,6 @@ TEST(FluidSolverBasisWarning, QuadraticBasisWithBoomerAmgWarnsAndConvergesPoorly
     config.solution.solver.kind = kind;
     return std::make_unique<method::FluidSolver>(std::move(set), dx, config);
   };
-  const auto warningsOf = [&](method::MlsBasis basis, SolverKind kind) {
-    std::ostringstream warnings;
-    Log::setWarningStream(&warnings);
-    auto solver = makeSolver(basis, kind);
-    Log::setWarningStream(nullptr);
-    return warnings.str();
-  };
-  EXPECT_NE(warningsOf(method::MlsBasis::Quadratic, SolverKind::BoomerAmg).find("mlsBasis quadratic"),
-            std::string::npos);
-  EXPECT_EQ(warningsOf(method::MlsBasis::Linear, SolverKind::BoomerAmg).find("mlsBasis"), std::string::npos);
-  EXPECT_EQ(warningsOf(method::MlsBasis::Quadratic, SolverKind::UmfPack).find("mlsBasis"), std::string::npos);
-
   std::ostringstream quiet;  // the dx/dt warning
   Log::setWarningStream(&quiet);
   const auto firstSolveIterations = [&](method::MlsBasis basis, SolverKind kind) {
