@@ -261,6 +261,58 @@ inline __attribute__((always_inline)) void accumulateCircleMoments(const MlsCand
   }
 }
 
+/// Lane p's first column of the inverse moment matrix (c0, c1, c2), by the operations of Ldlt3 and
+/// its inverseColumn(0) in every lane: true when every lane's fit is the linear one (at least 3
+/// candidates in support, pivots well conditioned). Ldlt3's first pivot is the weight sum m0, as
+/// sum w qx^2 and sum w qz^2 lie below it (|q| < 1 in the support); its second step swaps qx and qz
+/// where sum w qz^2 is the larger. A lane whose first pivot would be another entry refuses (it takes
+/// evaluate()'s path), so the results stay those of fitLinear() bit for bit.
+inline __attribute__((always_inline)) bool invertCircleMoments(double conditionLimit, MlsPointFits& out) {
+  const std::size_t P = out.points;
+  const double* const m = out.moment.data();
+  const double* const inSupport = out.inSupport.data();
+  double* const c0 = out.c0.data();
+  double* const c1 = out.c1.data();
+  double* const c2 = out.c2.data();
+  double refused = 0.0;  // a count, in the lanes' type
+#pragma omp simd reduction(+ : refused)
+  for (std::size_t p = 0; p < P; ++p) {
+    const double a00 = m[p], a10 = m[P + p], a11 = m[2 * P + p], a20 = m[3 * P + p], a21 = m[4 * P + p],
+                 a22 = m[5 * P + p];
+    // Ldlt3's pivot choice: no swap in its first step, a swap of qx and qz in its second where
+    // sum w qz^2 is the larger.
+    const double firstPivotElsewhere = std::abs(a11) > std::abs(a00) || std::abs(a22) > std::abs(a00) ? 1.0 : 0.0;
+    const bool swap = std::abs(a22) > std::abs(a11);
+    const double b10 = swap ? a20 : a10, b20 = swap ? a10 : a20;
+    const double b11 = swap ? a22 : a11, b22 = swap ? a11 : a22;
+    const double d0 = a00;
+    const double l10 = b10 / d0, l20 = b20 / d0;
+    const double t0 = d0 * l10;
+    const double d1 = b11 - l10 * t0;
+    const double l21 = (a21 - l20 * t0) / d1;
+    const double u0 = d0 * l20, u1 = d1 * l21;
+    const double d2 = b22 - (l20 * u0 + l21 * u1);
+    double largest = d0;  // std::max({d0, d1, d2}): the first largest
+    largest = largest < d1 ? d1 : largest;
+    largest = largest < d2 ? d2 : largest;
+    const double limit = conditionLimit * largest;
+    refused += firstPivotElsewhere + (inSupport[p] < 3.0 ? 1.0 : 0.0) + (d0 > limit ? 0.0 : 1.0) +
+               (d1 > limit ? 0.0 : 1.0) + (d2 > limit ? 0.0 : 1.0);
+    double y0 = 1.0, y1 = 0.0, y2 = 0.0;  // Ldlt3::inverseColumn(0): e_0 in the pivot order
+    y1 -= l10 * y0;
+    y2 -= l20 * y0 + l21 * y1;
+    y0 /= d0;
+    y1 /= d1;
+    y2 /= d2;
+    y1 -= l21 * y2;
+    y0 -= l10 * y1 + l20 * y2;
+    c0[p] = y0;
+    c1[p] = swap ? y2 : y1;
+    c2[p] = swap ? y1 : y2;
+  }
+  return refused == 0.0;
+}
+
 /// phi[j P + p] = w (c0 + qx c1 + qz c2) with lane p's column of the inverse moment matrix.
 inline __attribute__((always_inline)) void circleShapeFunctions(MlsPointFits& out) {
   const std::size_t P = out.points;
@@ -298,16 +350,7 @@ MLPGR_SIMD_CLONES bool MlsShapeFunctions::fitLinearAt(const MlsCandidates& candi
   std::fill_n(out.inSupport.begin(), P, 0.0);
   std::fill_n(out.moment.begin(), 6 * P, 0.0);
   accumulateCircleMoments(candidates, rw, out);
-  for (std::size_t p = 0; p < P; ++p) {
-    if (out.inSupport[p] < 3.0) return false;
-    const double* const mp = out.moment.data() + p;
-    const Ldlt3 ldlt({mp[0], mp[P], mp[2 * P], mp[3 * P], mp[4 * P], mp[5 * P]});
-    if (!ldlt.wellConditioned(rcondLimit_)) return false;
-    const std::array<double, 3> c = ldlt.inverseColumn(0);
-    out.c0[p] = c[0];
-    out.c1[p] = c[1];
-    out.c2[p] = c[2];
-  }
+  if (!invertCircleMoments(rcondLimit_, out)) return false;
   circleShapeFunctions(out);
   return true;
 }

@@ -119,18 +119,25 @@ double PressureEquation::circleFluxPointByPoint(const std::vector<Vec2>& uStar, 
 double PressureEquation::circleFluxTogether(const std::vector<Vec2>& uStar, double perPoint, RowWork& w) const {
   // The same sums as circleFluxPointByPoint, in the same order for every coefficient and every
   // point: the candidates outside a point's support add exact zeros.
+  // Accumulated through local copies and restrict pointers, so that the compiler keeps the sums
+  // in registers (a coefficient of w.coef could alias the velocity sums as far as it knows).
   const MlsPointFits& fits = w.circleFits;
   const std::size_t P = fits.points;
   w.circleUx.assign(P, 0.0);
   w.circleUz.assign(P, 0.0);
+  double* __restrict const ux = w.circleUx.data();
+  double* __restrict const uz = w.circleUz.data();
   for (std::size_t j = 0; j < fits.count; ++j) {
-    const double* const phi = fits.phi.data() + j * P;
-    double& coef = w.coef[static_cast<std::size_t>(w.candidates.local[j])];
+    const double* __restrict const phi = fits.phi.data() + j * P;
+    double& coefficient = w.coef[static_cast<std::size_t>(w.candidates.local[j])];
+    double coef = coefficient;
     for (std::size_t p = 0; p < P; ++p) coef += phi[p] * perPoint;
-    const Vec2& u = uStar[static_cast<std::size_t>(w.candidates.nodes[j])];
+    coefficient = coef;
+    const Vec2 u = uStar[static_cast<std::size_t>(w.candidates.nodes[j])];
+    const double uxj = u.x(), uzj = u.y();
     for (std::size_t p = 0; p < P; ++p) {
-      w.circleUx[p] += phi[p] * u.x();
-      w.circleUz[p] += phi[p] * u.y();
+      ux[p] += phi[p] * uxj;
+      uz[p] += phi[p] * uzj;
     }
   }
   double flux = 0.0;

@@ -5,6 +5,11 @@
 #include <limits>
 
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace mlpgr::particles {
 
@@ -39,10 +44,12 @@ void CellList::build(const std::vector<Vec2>& points, double cellSize) {
   }
   for (std::size_t c = 0; c < ncell; ++c) cellStart_[c + 1] += cellStart_[c];
   sorted_.resize(points.size());
+  sortedPoints_.resize(points.size());
   cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto c = static_cast<std::size_t>(cellOfPoint_[i]);
-    sorted_[static_cast<std::size_t>(cursor_[c]++)] = static_cast<std::int32_t>(i);
+    const auto slot = static_cast<std::size_t>(cursor_[static_cast<std::size_t>(cellOfPoint_[i])]++);
+    sorted_[slot] = static_cast<std::int32_t>(i);
+    sortedPoints_[slot] = points[i];
   }
 }
 
@@ -73,31 +80,52 @@ void NeighbourList::build(const CellList& cells, double radius,
       if (barrier.blocks(pts[i], pts[static_cast<std::size_t>(j)])) return true;
     return false;
   };
+  // One pass: each thread lists a contiguous block of rows into its own buffer, its offsets counted
+  // from the block's start; then each block is shifted and copied behind the ones before it.
   offsets_.assign(n + 1, 0);
+  blockIndices_.resize(static_cast<std::size_t>(threadCount()));
+  blockCount_.resize(blockIndices_.size());
   std::size_t hiddenCount = 0;
-#pragma omp parallel for schedule(static) reduction(+ : hiddenCount)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int64_t c = 0;
-    const bool test = filtered && near_[i];
-    cells.forEachWithin(pts[i], radius, [&](std::int32_t j, double, double, double) {
-      if (test && hidden(i, j))
-        ++hiddenCount;
-      else
-        ++c;
-    });
-    offsets_[i + 1] = c;
+#pragma omp parallel num_threads(static_cast<int>(blockIndices_.size())) reduction(+ : hiddenCount)
+  {
+#ifdef _OPENMP
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+#else
+    const std::size_t team = 1, me = 0;
+#endif
+    const std::size_t first = n * me / team, last = n * (me + 1) / team;
+    std::vector<std::int32_t>& block = blockIndices_[me];  // its size is its capacity
+    std::size_t count = 0;
+    for (std::size_t i = first; i < last; ++i) {
+      if (filtered && near_[i]) {
+        cells.forEachWithin(pts[i], radius, [&](std::int32_t j, double, double, double) {
+          if (hidden(i, j)) {
+            ++hiddenCount;
+            return;
+          }
+          if (count == block.size()) block.resize(std::max<std::size_t>(64, 2 * block.size()));
+          block[count++] = j;
+        });
+      } else {
+        count = cells.appendWithin(pts[i], radius, block, count);
+      }
+      offsets_[i + 1] = static_cast<std::int64_t>(count);
+    }
+    blockCount_[me] = count;
+#pragma omp barrier
+#pragma omp single
+    {
+      std::size_t total = 0;
+      for (std::size_t b = 0; b < team; ++b) total += blockCount_[b];
+      indices_.resize(total);
+    }  // implied barrier: indices_ sized
+    std::int64_t base = 0;
+    for (std::size_t b = 0; b < me; ++b) base += static_cast<std::int64_t>(blockCount_[b]);
+    for (std::size_t i = first; i < last; ++i) offsets_[i + 1] += base;
+    std::copy_n(block.begin(), count, indices_.begin() + base);
   }
   hidden_ = hiddenCount;
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  indices_.resize(static_cast<std::size_t>(offsets_[n]));
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t* out = indices_.data() + offsets_[i];
-    const bool test = filtered && near_[i];
-    cells.forEachWithin(pts[i], radius, [&](std::int32_t j, double, double, double) {
-      if (!(test && hidden(i, j))) *out++ = j;
-    });
-  }
 }
 
 }  // namespace mlpgr::particles

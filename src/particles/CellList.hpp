@@ -1,6 +1,9 @@
 #pragma once
 // Cell-linked list for O(N) fixed-radius neighbour search (METHOD.md Sec. 3). Cells are squares of
-// side >= the search radius [m]; a query visits the 3 x 3 block of cells around the point.
+// side >= the search radius [m]; a query visits the 3 x 3 block of cells around the point. The
+// positions are kept a second time in cell order, so that a query reads each cell's points from
+// consecutive memory.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -18,10 +21,20 @@ class CellList {
   template <class F>
   void forEachWithin(const Vec2& x, double radius, F&& f) const;
 
+  /// Writes the points forEachWithin(x, radius) visits, in its order, to out[count], out[count + 1],
+  /// ... (growing `out` as needed) and returns the new count. Without a branch on the distance: a
+  /// candidate is always stored and kept by advancing the count (a third of the 3 x 3 cells' points
+  /// are inside, so a branch on it is mispredicted about every other time).
+  std::size_t appendWithin(const Vec2& x, double radius, std::vector<std::int32_t>& out, std::size_t count) const;
+
   double cellSize() const { return cellSize_; }
   const std::vector<Vec2>& points() const { return *points_; }
 
  private:
+  /// Calls rows(first, last) for the ranges [first, last) of sorted_ that make up the 3 x 3 cells
+  /// around x (one range per row of cells).
+  template <class Rows>
+  void forEachCandidateRange(const Vec2& x, Rows&& rows) const;
   int cellCoordX(double x) const;
   int cellCoordZ(double z) const;
   const std::vector<Vec2>* points_ = nullptr;
@@ -30,6 +43,7 @@ class CellList {
   int nx_ = 0, nz_ = 0;
   std::vector<std::int32_t> cellStart_;  ///< size nx*nz + 1
   std::vector<std::int32_t> sorted_;     ///< point indices ordered by cell
+  std::vector<Vec2> sortedPoints_;       ///< their positions, in the same order [m]
   std::vector<std::int32_t> cellOfPoint_;
   std::vector<std::int32_t> cursor_;
 };
@@ -63,6 +77,8 @@ class NeighbourList {
   std::vector<std::uint8_t> near_;
   std::vector<std::int64_t> offsets_;
   std::vector<std::int32_t> indices_;
+  std::vector<std::vector<std::int32_t>> blockIndices_;  ///< per thread: its block of rows (grown only)
+  std::vector<std::size_t> blockCount_;                  ///< per thread: the entries of its block
 };
 
 // ---- inline implementation ----
@@ -76,24 +92,45 @@ inline int CellList::cellCoordZ(double z) const {
   return c < 0 ? 0 : (c >= nz_ ? nz_ - 1 : c);
 }
 
-template <class F>
-void CellList::forEachWithin(const Vec2& x, double radius, F&& f) const {
-  const double r2 = radius * radius;
-  const auto& pts = *points_;
+template <class Rows>
+void CellList::forEachCandidateRange(const Vec2& x, Rows&& rows) const {
   const int cx = cellCoordX(x.x()), cz = cellCoordZ(x.y());
   const int xa = cx > 0 ? cx - 1 : 0, xb = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
   const int za = cz > 0 ? cz - 1 : 0, zb = cz + 1 < nz_ ? cz + 1 : nz_ - 1;
-  for (int iz = za; iz <= zb; ++iz) {
-    const std::int32_t first = cellStart_[static_cast<std::size_t>(iz * nx_ + xa)];
-    const std::int32_t last = cellStart_[static_cast<std::size_t>(iz * nx_ + xb + 1)];
+  for (int iz = za; iz <= zb; ++iz)
+    rows(cellStart_[static_cast<std::size_t>(iz * nx_ + xa)], cellStart_[static_cast<std::size_t>(iz * nx_ + xb + 1)]);
+}
+
+template <class F>
+void CellList::forEachWithin(const Vec2& x, double radius, F&& f) const {
+  const double r2 = radius * radius;
+  forEachCandidateRange(x, [&](std::int32_t first, std::int32_t last) {
     for (std::int32_t s = first; s < last; ++s) {
-      const std::int32_t j = sorted_[static_cast<std::size_t>(s)];
-      const double dx = pts[static_cast<std::size_t>(j)].x() - x.x();
-      const double dz = pts[static_cast<std::size_t>(j)].y() - x.y();
+      const Vec2& r = sortedPoints_[static_cast<std::size_t>(s)];
+      const double dx = r.x() - x.x();
+      const double dz = r.y() - x.y();
       const double d2 = dx * dx + dz * dz;
-      if (d2 < r2) f(j, dx, dz, d2);
+      if (d2 < r2) f(sorted_[static_cast<std::size_t>(s)], dx, dz, d2);
     }
-  }
+  });
+}
+
+inline std::size_t CellList::appendWithin(const Vec2& x, double radius, std::vector<std::int32_t>& out,
+                                          std::size_t count) const {
+  const double r2 = radius * radius;
+  forEachCandidateRange(x, [&](std::int32_t first, std::int32_t last) {
+    const std::size_t room = count + static_cast<std::size_t>(last - first);
+    if (out.size() < room) out.resize(std::max(room, 2 * out.size()));
+    std::int32_t* const o = out.data();
+    for (std::int32_t s = first; s < last; ++s) {
+      const Vec2& r = sortedPoints_[static_cast<std::size_t>(s)];
+      const double dx = r.x() - x.x();
+      const double dz = r.y() - x.y();
+      o[count] = sorted_[static_cast<std::size_t>(s)];
+      count += dx * dx + dz * dz < r2 ? 1 : 0;
+    }
+  });
+  return count;
 }
 
 }  // namespace mlpgr::particles

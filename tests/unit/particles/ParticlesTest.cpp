@@ -6,6 +6,8 @@
 #include <random>
 
 #include "../../support/TankParticles.hpp"
+#include "core/Threads.hpp"
+#include "geometry/Barrier.hpp"
 #include "particles/CellList.hpp"
 #include "particles/FreeSurface.hpp"
 #include "particles/ParticleSet.hpp"
@@ -58,6 +60,50 @@ TEST(CellList, MatchesBruteForceOnRandomCloud) {
     std::sort(got.begin(), got.end());
     ASSERT_EQ(got, expected) << "point " << i;
   }
+}
+
+TEST(NeighbourList, RowsAreTheCellListsVisitsInOrderOnAnyNumberOfThreads) {
+  // The list is built in one pass, each thread's block of rows in a buffer of its own, then the
+  // blocks are joined: every row must be exactly forEachWithin's visits (same order, which the sums
+  // of the solver depend on), whatever the team size, with and without a barrier, and when the same
+  // list is rebuilt for a larger and a smaller cloud (the buffers are reused).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double radius = 0.07;
+  const geometry::Barrier barrier({{0.5, 0.1}, {0.5, 0.6}});
+  NeighbourList list;
+  const int threadsBefore = threadCount();
+  for (const std::size_t size : {std::size_t{3000}, std::size_t{5000}, std::size_t{700}}) {
+    std::vector<Vec2> pts(size);
+    for (auto& p : pts) p = Vec2(u(rng), 0.7 * u(rng));
+    CellList cells;
+    cells.build(pts, radius);
+    for (const bool withBarrier : {false, true}) {
+      std::vector<geometry::Barrier> barriers;
+      if (withBarrier) barriers.push_back(barrier);
+      for (const int threads : {1, 2, 3}) {
+        setThreadCount(threads);
+        list.build(cells, radius, barriers);
+        std::size_t pairs = 0, hidden = 0;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+          std::vector<std::int32_t> expected;
+          cells.forEachWithin(pts[i], radius, [&](std::int32_t j, double, double, double) {
+            if (withBarrier && static_cast<std::size_t>(j) != i && barrier.blocks(pts[i], pts[static_cast<std::size_t>(j)]))
+              ++hidden;
+            else
+              expected.push_back(j);
+          });
+          pairs += expected.size();
+          ASSERT_EQ(std::vector<std::int32_t>(list.begin(i), list.end(i)), expected)
+              << size << " points, barrier " << withBarrier << ", " << threads << " threads, row " << i;
+        }
+        EXPECT_EQ(list.totalPairs(), pairs);
+        EXPECT_EQ(list.hiddenPairs(), hidden);
+        if (withBarrier) EXPECT_GT(hidden, 100u);  // the barrier cuts real pairs
+      }
+    }
+  }
+  setThreadCount(threadsBefore);
 }
 
 TEST(FreeSurface, StillTankFlagsExactlyTheTopLayer) {
