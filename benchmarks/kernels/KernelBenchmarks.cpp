@@ -2,7 +2,8 @@
 // particles (N = 1e3, 1e4, 1e5; tests/support/TankParticles.hpp, dx = 0.05 m, 4:1 wide): the cell
 // list and neighbour list builds, the MLS shape functions of the inner rows (at each particle and K
 // points of its Rankine circle, candidates gathered once), the pressure equation assembly, the
-// factorisation and the solve (UMFPACK, KLU, BiCGSTAB), and the SFDI pressure gradient. The set-up follows
+// factorisation and the solve (UMFPACK, KLU, BiCGSTAB), the SFDI pressure gradient and the IMLPG_R
+// velocity interpolation. The set-up follows
 // FluidSolver (src/mlpgr/FluidSolver.cpp): the default FluidConfig (linear MLS basis), neighbours within 1.05
 // x the largest support, wet boundary particles and the free surface marked before assembly. The counter
 // "per_particle" is the wall time per particle [s] of one kernel call; threads: OMP_NUM_THREADS. Prints
@@ -19,6 +20,7 @@
 #include "mlpgr/MlsShapeFunctions.hpp"
 #include "mlpgr/PressureEquation.hpp"
 #include "mlpgr/SfdiGradient.hpp"
+#include "mlpgr/VelocityInterpolation.hpp"
 #include "particles/CellList.hpp"
 #include "particles/FreeSurface.hpp"
 #include "support/TankParticles.hpp"
@@ -160,6 +162,32 @@ void BM_PressureAssemble(benchmark::State& state) {
       static_cast<double>(equation.matrix().nonZeros()) / static_cast<double>(equation.matrix().rows());
 }
 
+/// The IMLPG_R velocity interpolation of every inner particle (FluidSolver::interpolateVelocities):
+/// data sites a quarter spacing off the particles, the targets another quarter off, a sheared
+/// velocity field; the paper's smoothed estimate (Eq. 23) with its SFDI gradient.
+void BM_VelocityInterpolation(benchmark::State& state) {
+  const TankStep& t = tank(state.range(0));
+  const method::VelocityInterpolation interpolation(t.config.schemes.interpolationSupport * spacing,
+                                                    t.config.schemes.interpolationAlpha);
+  const std::size_t n = t.set.size();
+  std::vector<Vec2> sites(n), targets(n), velocity(n), result(n, Vec2::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& r = t.set.position[i];
+    sites[i] = r + Vec2(0.25 * spacing * std::sin(7.0 * r.y()), 0.25 * spacing * std::cos(5.0 * r.x()));
+    targets[i] = sites[i] + Vec2(0.25 * spacing, -0.1 * spacing);
+    velocity[i] = Vec2(0.3 * r.y() + 0.1 * std::sin(r.x()), -0.05 * r.x());
+  }
+  const auto all = [](std::size_t) { return true; };
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (t.set.kind[i] == particles::Kind::Inner)
+        result[i] = interpolation.interpolate(targets[i], i, t.neighbours.begin(i), t.neighbours.end(i), sites,
+                                              velocity, all);
+    benchmark::DoNotOptimize(result.data());
+  }
+  perParticle(state, n);
+}
+
 linalg::LinearSolverConfig solverConfig(std::int64_t kind) {
   linalg::LinearSolverConfig c;
   c.kind = static_cast<linalg::SolverKind>(kind);
@@ -238,6 +266,7 @@ BENCHMARK(BM_PressureAssemble)->Apply(sizes);
 BENCHMARK(BM_PressureFactorise)->Apply(sizesAndSolvers);
 BENCHMARK(BM_PressureSolve)->Apply(sizesAndSolvers);
 BENCHMARK(BM_SfdiGradient)->Apply(sizes);
+BENCHMARK(BM_VelocityInterpolation)->Apply(sizes);
 
 }  // namespace
 

@@ -2,8 +2,19 @@
 // Weight functions of the MLPG_R method, of s = distance / support radius (dimensionless, 0 at
 // s >= 1): the quartic spline of the MLS interpolation (METHOD.md Sec. 4), the cubic spline of the
 // SFDI gradient (paper Eqs. 15-16, Ma 2005) and the truncated Gaussian of the IMLPG_R velocity
-// interpolation (paper Eq. 21).
+// interpolation (paper Eq. 21). The weights of a whole stencil can be taken at once from its squared
+// distances (Kernels.cpp): the square roots, divisions and branches then run in SIMD lanes, with the
+// values of the one-at-a-time functions bit for bit.
 #include <cmath>
+#include <cstddef>
+
+// x86-64 builds carry AVX-512, AVX2 and baseline versions of a function's lane loops, picked at run
+// time.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define MLPGR_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define MLPGR_SIMD_CLONES
+#endif
 
 namespace mlpgr::method {
 
@@ -36,5 +47,13 @@ inline double truncatedGaussian(double s, double alpha, double tail) {
 inline double truncatedGaussian(double s, double alpha) {
   return truncatedGaussian(s, alpha, gaussianTail(alpha));
 }
+
+/// w[k] = cubicSpline(std::sqrt(d2[k]) / radius) for k < n (d2 [m^2], radius [m]).
+void cubicSplinesOfSquaredDistances(const double* d2, std::size_t n, double radius, double* w);
+
+/// w[k] = truncatedGaussian(std::sqrt(d2[k]) / radius, alpha, tail) for k < n (d2 [m^2], radius [m]);
+/// the exponentials are libm's, one per entry.
+void truncatedGaussiansOfSquaredDistances(const double* d2, std::size_t n, double radius, double alpha,
+                                          double tail, double* w);
 
 }  // namespace mlpgr::method

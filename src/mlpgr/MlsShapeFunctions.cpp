@@ -327,13 +327,6 @@ inline __attribute__((always_inline)) void circleShapeFunctions(MlsPointFits& ou
 
 }  // namespace
 
-// x86-64 builds carry AVX-512, AVX2 and baseline versions of the lane loops, picked at run time.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define MLPGR_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define MLPGR_SIMD_CLONES
-#endif
-
 MLPGR_SIMD_CLONES bool MlsShapeFunctions::fitLinearAt(const MlsCandidates& candidates, const Vec2* offsets,
                                                       std::size_t points, double rw, MlsPointFits& out) const {
   if (basis_ != MlsBasis::Linear) return false;

@@ -12,6 +12,9 @@
 // gradient across them is not determined by the data: solving for it amplifies any pressure
 // difference by 1 / ratio. There only the component along the principal direction is kept (the
 // least-squares solution restricted to the determined direction); the other one is zero.
+// A stencil is gathered first (the included neighbours in support, SfdiStencil), its weights taken
+// at once in SIMD lanes (Kernels.hpp), then summed in the neighbours' order: the same sums as one
+// neighbour at a time, bit for bit.
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +25,22 @@
 namespace mlpgr::method {
 
 enum class SfdiWeight { CubicSpline, Gaussian };
+
+/// The neighbours of one stencil in support, in the list's order: index, offset from the point [m],
+/// squared distance [m^2] and weight (grown only: no allocation after warm-up).
+struct SfdiStencil {
+  std::size_t count = 0;
+  std::vector<std::int32_t> node;
+  std::vector<double> dx, dz, d2, weight;
+  void reserve(std::size_t n);
+  void add(std::int32_t j, double x, double z, double squaredDistance) {
+    node[count] = j;
+    dx[count] = x;
+    dz[count] = z;
+    d2[count] = squaredDistance;
+    ++count;
+  }
+};
 
 class SfdiGradient {
  public:
@@ -56,6 +75,12 @@ class SfdiGradient {
                       Eigen::Matrix2d& grad) const;
 
   double radius() const { return radius_; }
+
+  /// The stencil of the point xi: the neighbours j in [begin, end) with include(j) and
+  /// 0 < |r_j - xi| < radius, with their SFDI weights w(|r|) / |r|^2. Per-thread scratch.
+  template <class Include>
+  const SfdiStencil& stencil(const Vec2& xi, const std::int32_t* begin, const std::int32_t* end,
+                             const std::vector<Vec2>& positions, Include&& include) const;
 
  private:
   double radius_;

@@ -12,6 +12,36 @@ inline double SfdiGradient::weight(double distance) const {
   return weight_ == SfdiWeight::CubicSpline ? cubicSpline(s) : truncatedGaussian(s, alpha_, gaussianTail_);
 }
 
+inline void SfdiStencil::reserve(std::size_t n) {
+  count = 0;
+  if (node.size() >= n) return;
+  node.resize(n);
+  for (auto* v : {&dx, &dz, &d2, &weight}) v->resize(n);
+}
+
+template <class Include>
+const SfdiStencil& SfdiGradient::stencil(const Vec2& xi, const std::int32_t* begin, const std::int32_t* end,
+                                         const std::vector<Vec2>& positions, Include&& include) const {
+  static thread_local SfdiStencil scratch;  // one per thread: the gradients run in OpenMP loops
+  scratch.reserve(static_cast<std::size_t>(end - begin));
+  const double r2max = radius_ * radius_;
+  for (const std::int32_t* jp = begin; jp != end; ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    if (!include(j)) continue;
+    const Vec2 d = positions[j] - xi;
+    const double d2 = d.squaredNorm();
+    if (d2 >= r2max || d2 <= 0.0) continue;
+    scratch.add(*jp, d.x(), d.y(), d2);
+  }
+  double* const w = scratch.weight.data();
+  if (weight_ == SfdiWeight::CubicSpline)
+    cubicSplinesOfSquaredDistances(scratch.d2.data(), scratch.count, radius_, w);
+  else
+    truncatedGaussiansOfSquaredDistances(scratch.d2.data(), scratch.count, radius_, alpha_, gaussianTail_, w);
+  for (std::size_t k = 0; k < scratch.count; ++k) w[k] /= scratch.d2[k];
+  return scratch;
+}
+
 namespace detail {
 /// The 2 x 2 SFDI system M g = c, M = [[n1, a12], [a12, n2]] from the raw sums, analysed once for
 /// the right-hand sides c = (c1, c2) of one stencil (plain and MPG, or the two velocity components).
@@ -54,25 +84,21 @@ template <class Include>
 bool SfdiGradient::gradient(const Vec2& xi, double fi, const std::int32_t* begin, const std::int32_t* end,
                             const std::vector<Vec2>& positions, const std::vector<double>& f,
                             Include&& include, Vec2& plain, Vec2* mpg, bool* oneDirection) const {
-  const double r2max = radius_ * radius_;
+  const SfdiStencil& st = stencil(xi, begin, end, positions, include);
   double n1 = 0.0, n2 = 0.0, a12 = 0.0, c1 = 0.0, c2 = 0.0, s1 = 0.0, s2 = 0.0;
   double fmin = fi;
-  for (const std::int32_t* jp = begin; jp != end; ++jp) {
-    const auto j = static_cast<std::size_t>(*jp);
-    if (!include(j)) continue;
-    const Vec2 d = positions[j] - xi;
-    const double d2 = d.squaredNorm();
-    if (d2 >= r2max || d2 <= 0.0) continue;
-    const double w = weight(std::sqrt(d2)) / d2;
-    n1 += d.x() * d.x() * w;
-    n2 += d.y() * d.y() * w;
-    a12 += d.x() * d.y() * w;
-    const double df = f[j] - fi;
-    c1 += df * d.x() * w;
-    c2 += df * d.y() * w;
-    s1 += d.x() * w;
-    s2 += d.y() * w;
-    fmin = std::min(fmin, f[j]);
+  for (std::size_t k = 0; k < st.count; ++k) {
+    const double dx = st.dx[k], dz = st.dz[k], w = st.weight[k];
+    const double fj = f[static_cast<std::size_t>(st.node[k])];
+    n1 += dx * dx * w;
+    n2 += dz * dz * w;
+    a12 += dx * dz * w;
+    const double df = fj - fi;
+    c1 += df * dx * w;
+    c2 += df * dz * w;
+    s1 += dx * w;
+    s2 += dz * w;
+    fmin = std::min(fmin, fj);
   }
   plain = Vec2::Zero();
   if (mpg) *mpg = Vec2::Zero();
@@ -93,22 +119,17 @@ bool SfdiGradient::vectorGradient(const Vec2& xi, const Vec2& ui, const std::int
                                   const std::int32_t* end, const std::vector<Vec2>& positions,
                                   const std::vector<Vec2>& u, Include&& include,
                                   Eigen::Matrix2d& grad) const {
-  const double r2max = radius_ * radius_;
+  const SfdiStencil& st = stencil(xi, begin, end, positions, include);
   double n1 = 0.0, n2 = 0.0, a12 = 0.0;
   Vec2 c1 = Vec2::Zero(), c2 = Vec2::Zero();
-  for (const std::int32_t* jp = begin; jp != end; ++jp) {
-    const auto j = static_cast<std::size_t>(*jp);
-    if (!include(j)) continue;
-    const Vec2 d = positions[j] - xi;
-    const double d2 = d.squaredNorm();
-    if (d2 >= r2max || d2 <= 0.0) continue;
-    const double w = weight(std::sqrt(d2)) / d2;
-    n1 += d.x() * d.x() * w;
-    n2 += d.y() * d.y() * w;
-    a12 += d.x() * d.y() * w;
-    const Vec2 du = u[j] - ui;
-    c1 += du * (d.x() * w);
-    c2 += du * (d.y() * w);
+  for (std::size_t k = 0; k < st.count; ++k) {
+    const double dx = st.dx[k], dz = st.dz[k], w = st.weight[k];
+    n1 += dx * dx * w;
+    n2 += dz * dz * w;
+    a12 += dx * dz * w;
+    const Vec2 du = u[static_cast<std::size_t>(st.node[k])] - ui;
+    c1 += du * (dx * w);
+    c2 += du * (dz * w);
   }
   grad.setZero();
   const detail::SfdiSystem system(n1, n2, a12, minEigenRatio_);

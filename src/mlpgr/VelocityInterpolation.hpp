@@ -29,19 +29,27 @@ class VelocityInterpolation {
   Vec2 interpolate(const Vec2& target, std::size_t own, const std::int32_t* begin, const std::int32_t* end,
                    const std::vector<Vec2>& sites, const std::vector<Vec2>& u, Include&& include,
                    double smoothing = 1.0) const {
-    double sumW = 0.0;
-    Vec2 sumU = Vec2::Zero(), sumD = Vec2::Zero();
+    // The data sites within the support, their weights taken at once (Kernels.hpp), then summed in
+    // the list's order (the sums of one site at a time, bit for bit).
+    static thread_local SfdiStencil sitesInSupport;  // one per thread: called in OpenMP loops
+    SfdiStencil& st = sitesInSupport;
+    st.reserve(static_cast<std::size_t>(end - begin));
     const double r2max = support_ * support_;
     for (const std::int32_t* jp = begin; jp != end; ++jp) {
       const auto j = static_cast<std::size_t>(*jp);
       if (!include(j)) continue;
       const Vec2 d = sites[j] - target;
       const double d2 = d.squaredNorm();
-      if (d2 >= r2max) continue;
-      const double w = truncatedGaussian(std::sqrt(d2) / support_, alpha_, tail_);
+      if (d2 < r2max) st.add(*jp, d.x(), d.y(), d2);
+    }
+    truncatedGaussiansOfSquaredDistances(st.d2.data(), st.count, support_, alpha_, tail_, st.weight.data());
+    double sumW = 0.0;
+    Vec2 sumU = Vec2::Zero(), sumD = Vec2::Zero();
+    for (std::size_t k = 0; k < st.count; ++k) {
+      const double w = st.weight[k];
       sumW += w;
-      sumU += w * u[j];
-      sumD += w * d;
+      sumU += w * u[static_cast<std::size_t>(st.node[k])];
+      sumD += w * Vec2(st.dx[k], st.dz[k]);
     }
     if (!(sumW > 0.0)) return u[own];
     Eigen::Matrix2d grad;
