@@ -165,6 +165,32 @@ TEST(Kernels, WeightsVanishAtTheSupportAndAreOneAtTheCentre) {
   EXPECT_NEAR(truncatedGaussian(1.0 - 1e-12, 2.0), 0.0, 1e-10);
 }
 
+TEST(Kernels, StencilWeightsInLanesEqualTheOneAtATimeKernelsBitForBit) {
+  // cubicSplinesOfSquaredDistances and truncatedGaussiansOfSquaredDistances (Kernels.cpp, SIMD
+  // lanes) against cubicSpline(sqrt(d2) / r) and truncatedGaussian(sqrt(d2) / r, alpha): exactly
+  // equal, over random distances and the points where the kernels branch (s = 0, 1/2, 1, beyond),
+  // at lengths that leave lane remainders.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.2);
+  const double radius = 0.105, alpha = 2.0, tail = gaussianTail(alpha);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{21}, std::size_t{64}}) {
+    std::vector<double> d2(n), spline(n), gaussian(n);
+    for (double& v : d2) {
+      const double s = u(rng);
+      v = s * radius * s * radius;
+    }
+    const std::vector<double> special{0.0, 0.25 * radius * radius, radius * radius, 1.44 * radius * radius};
+    for (std::size_t k = 0; k < std::min(n, special.size()); ++k) d2[k] = special[k];
+    cubicSplinesOfSquaredDistances(d2.data(), n, radius, spline.data());
+    truncatedGaussiansOfSquaredDistances(d2.data(), n, radius, alpha, tail, gaussian.data());
+    for (std::size_t k = 0; k < n; ++k) {
+      const double s = std::sqrt(d2[k]) / radius;
+      ASSERT_EQ(spline[k], cubicSpline(s)) << "s = " << s;
+      ASSERT_EQ(gaussian[k], truncatedGaussian(s, alpha, tail)) << "s = " << s;
+    }
+  }
+}
+
 TEST(Mls, ReproducesLinearFieldsWithBothBasesOnAJitteredCloud) {
   const double dx = 0.05;
   Cloud cloud(dx, 0.3, 3.0 * dx);
