@@ -2,14 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/Error.hpp"
 #include "core/Threads.hpp"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace mlpgr::particles {
 
@@ -44,12 +41,10 @@ void CellList::build(const std::vector<Vec2>& points, double cellSize) {
   }
   for (std::size_t c = 0; c < ncell; ++c) cellStart_[c + 1] += cellStart_[c];
   sorted_.resize(points.size());
-  sortedPoints_.resize(points.size());
   cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto slot = static_cast<std::size_t>(cursor_[static_cast<std::size_t>(cellOfPoint_[i])]++);
-    sorted_[slot] = static_cast<std::int32_t>(i);
-    sortedPoints_[slot] = points[i];
+    const auto c = static_cast<std::size_t>(cellOfPoint_[i]);
+    sorted_[static_cast<std::size_t>(cursor_[c]++)] = static_cast<std::int32_t>(i);
   }
 }
 
@@ -70,7 +65,6 @@ void NeighbourList::build(const CellList& cells, double radius,
     throw NumericalError("neighbour list: radius larger than the cell size");
   radius_ = radius;
   const auto& pts = cells.points();
-  const std::size_t n = pts.size();
   const bool filtered = !barriers.empty();
   if (filtered) markNearBarriers(pts, barriers);
   // Whether j is hidden from i, a point near a barrier (j == i is never hidden).
@@ -80,52 +74,73 @@ void NeighbourList::build(const CellList& cells, double radius,
       if (barrier.blocks(pts[i], pts[static_cast<std::size_t>(j)])) return true;
     return false;
   };
-  // One pass: each thread lists a contiguous block of rows into its own buffer, its offsets counted
-  // from the block's start; then each block is shifted and copied behind the ones before it.
-  offsets_.assign(n + 1, 0);
-  blockIndices_.resize(static_cast<std::size_t>(threadCount()));
-  blockCount_.resize(blockIndices_.size());
+  // One pass (the distances once): the rows fall into one region of consecutive rows per thread,
+  // each listed into its own room of indices_, sized by the last build's pairs per row; then the
+  // regions are moved together. A region that runs out of room makes the whole build run again
+  // with rooms for what it found (at the first build and when the particles crowd).
   std::size_t hiddenCount = 0;
-#pragma omp parallel num_threads(static_cast<int>(blockIndices_.size())) reduction(+ : hiddenCount)
-  {
-#ifdef _OPENMP
-    const auto team = static_cast<std::size_t>(omp_get_num_threads());
-    const auto me = static_cast<std::size_t>(omp_get_thread_num());
-#else
-    const std::size_t team = 1, me = 0;
-#endif
-    const std::size_t first = n * me / team, last = n * (me + 1) / team;
-    std::vector<std::int32_t>& block = blockIndices_[me];  // its size is its capacity
-    std::size_t count = 0;
-    for (std::size_t i = first; i < last; ++i) {
-      if (filtered && near_[i]) {
-        cells.forEachWithin(pts[i], radius, [&](std::int32_t j, double, double, double) {
-          if (hidden(i, j)) {
-            ++hiddenCount;
-            return;
-          }
-          if (count == block.size()) block.resize(std::max<std::size_t>(64, 2 * block.size()));
-          block[count++] = j;
-        });
-      } else {
-        count = cells.appendWithin(pts[i], radius, block, count);
-      }
-      offsets_[i + 1] = static_cast<std::int64_t>(count);
-    }
-    blockCount_[me] = count;
-#pragma omp barrier
-#pragma omp single
-    {
-      std::size_t total = 0;
-      for (std::size_t b = 0; b < team; ++b) total += blockCount_[b];
-      indices_.resize(total);
-    }  // implied barrier: indices_ sized
-    std::int64_t base = 0;
-    for (std::size_t b = 0; b < me; ++b) base += static_cast<std::int64_t>(blockCount_[b]);
-    for (std::size_t i = first; i < last; ++i) offsets_[i + 1] += base;
-    std::copy_n(block.begin(), count, indices_.begin() + base);
-  }
+  while (!fillRegions(cells, radius, filtered, hidden, hiddenCount)) hiddenCount = 0;
   hidden_ = hiddenCount;
+  joinRegions();
+}
+
+template <class Hidden>
+bool NeighbourList::fillRegions(const CellList& cells, double radius, bool filtered, const Hidden& hidden,
+                                std::size_t& hiddenCount) {
+  const auto& pts = cells.points();
+  const std::size_t n = pts.size();
+  const auto regions = static_cast<std::size_t>(threadCount());
+  const auto firstRow = [n, regions](std::size_t b) { return n * b / regions; };
+  regionStart_.assign(regions + 1, 0);
+  for (std::size_t b = 0; b < regions; ++b) {
+    const auto rows = static_cast<double>(firstRow(b + 1) - firstRow(b));
+    regionStart_[b + 1] = regionStart_[b] + static_cast<std::size_t>(rows * (1.05 * pairsPerRow_ + 1.0)) + 16;
+  }
+  if (indices_.size() < regionStart_[regions]) indices_.resize(regionStart_[regions]);
+  regionFill_.assign(regions, 0);
+  offsets_.assign(n + 1, 0);
+  std::size_t hiddenHere = 0;
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(regions)) reduction(+ : hiddenHere)
+  for (std::size_t b = 0; b < regions; ++b) {
+    const std::size_t room = regionStart_[b + 1] - regionStart_[b];
+    std::int32_t* const out = indices_.data() + regionStart_[b];
+    std::size_t fill = 0;  // offsets_ hold each row's end, counted from the region's start
+    for (std::size_t i = firstRow(b); i < firstRow(b + 1); ++i) {
+      const bool test = filtered && near_[i];
+      cells.forEachWithin(pts[i], radius, [&](std::int32_t j, double, double, double) {
+        if (test && hidden(i, j)) {
+          ++hiddenHere;
+          return;
+        }
+        if (fill < room) out[fill] = j;
+        ++fill;
+      });
+      offsets_[i + 1] = static_cast<std::int64_t>(fill);
+    }
+    regionFill_[b] = fill;
+  }
+  hiddenCount = hiddenHere;
+  bool fits = true;
+  double busiest = 0.0;
+  for (std::size_t b = 0; b < regions; ++b) {
+    const std::size_t rows = firstRow(b + 1) - firstRow(b);
+    if (rows > 0) busiest = std::max(busiest, static_cast<double>(regionFill_[b]) / static_cast<double>(rows));
+    fits = fits && regionFill_[b] <= regionStart_[b + 1] - regionStart_[b];
+  }
+  pairsPerRow_ = busiest;  // the next rooms: the most crowded region's pairs per row, 5 % more
+  return fits;
+}
+
+void NeighbourList::joinRegions() {
+  const std::size_t n = offsets_.size() - 1, regions = regionFill_.size();
+  std::size_t joined = 0;  // entries of the regions before b, now at the front of indices_
+  for (std::size_t b = 0; b < regions; ++b) {
+    const std::size_t first = n * b / regions, last = n * (b + 1) / regions;
+    if (joined != regionStart_[b])
+      std::memmove(indices_.data() + joined, indices_.data() + regionStart_[b], regionFill_[b] * sizeof(std::int32_t));
+    for (std::size_t i = first; i < last; ++i) offsets_[i + 1] += static_cast<std::int64_t>(joined);
+    joined += regionFill_[b];
+  }
 }
 
 }  // namespace mlpgr::particles

@@ -1,9 +1,6 @@
 #pragma once
 // Cell-linked list for O(N) fixed-radius neighbour search (METHOD.md Sec. 3). Cells are squares of
-// side >= the search radius [m]; a query visits the 3 x 3 block of cells around the point. The
-// positions are kept a second time in cell order, so that a query reads each cell's points from
-// consecutive memory.
-#include <algorithm>
+// side >= the search radius [m]; a query visits the 3 x 3 block of cells around the point.
 #include <cstdint>
 #include <vector>
 
@@ -21,20 +18,10 @@ class CellList {
   template <class F>
   void forEachWithin(const Vec2& x, double radius, F&& f) const;
 
-  /// Writes the points forEachWithin(x, radius) visits, in its order, to out[count], out[count + 1],
-  /// ... (growing `out` as needed) and returns the new count. Without a branch on the distance: a
-  /// candidate is always stored and kept by advancing the count (a third of the 3 x 3 cells' points
-  /// are inside, so a branch on it is mispredicted about every other time).
-  std::size_t appendWithin(const Vec2& x, double radius, std::vector<std::int32_t>& out, std::size_t count) const;
-
   double cellSize() const { return cellSize_; }
   const std::vector<Vec2>& points() const { return *points_; }
 
  private:
-  /// Calls rows(first, last) for the ranges [first, last) of sorted_ that make up the 3 x 3 cells
-  /// around x (one range per row of cells).
-  template <class Rows>
-  void forEachCandidateRange(const Vec2& x, Rows&& rows) const;
   int cellCoordX(double x) const;
   int cellCoordZ(double z) const;
   const std::vector<Vec2>* points_ = nullptr;
@@ -43,7 +30,6 @@ class CellList {
   int nx_ = 0, nz_ = 0;
   std::vector<std::int32_t> cellStart_;  ///< size nx*nz + 1
   std::vector<std::int32_t> sorted_;     ///< point indices ordered by cell
-  std::vector<Vec2> sortedPoints_;       ///< their positions, in the same order [m]
   std::vector<std::int32_t> cellOfPoint_;
   std::vector<std::int32_t> cursor_;
 };
@@ -64,7 +50,7 @@ class NeighbourList {
   const std::int32_t* end(std::size_t i) const { return indices_.data() + offsets_[i + 1]; }
   std::size_t count(std::size_t i) const { return static_cast<std::size_t>(offsets_[i + 1] - offsets_[i]); }
   double radius() const { return radius_; }
-  std::size_t totalPairs() const { return indices_.size(); }
+  std::size_t totalPairs() const { return offsets_.empty() ? 0 : static_cast<std::size_t>(offsets_.back()); }
   /// Pairs (i, j), i != j, the last build left out because a barrier lies between them (each
   /// pair counted once per row, so twice in all).
   std::size_t hiddenPairs() const { return hidden_; }
@@ -72,13 +58,21 @@ class NeighbourList {
  private:
   /// near_[i] = 1 when point i lies in the widened box of a barrier.
   void markNearBarriers(const std::vector<Vec2>& points, const std::vector<geometry::Barrier>& barriers);
+  /// Lists the rows of each region in its room of indices_; false (some region ran out of room)
+  /// leaves the list unusable and pairsPerRow_ raised for another try.
+  template <class Hidden>
+  bool fillRegions(const CellList& cells, double radius, bool filtered, const Hidden& hidden,
+                   std::size_t& hiddenCount);
+  /// Moves the regions together (in order) and makes offsets_ absolute.
+  void joinRegions();
   double radius_ = 0.0;
   std::size_t hidden_ = 0;
   std::vector<std::uint8_t> near_;
   std::vector<std::int64_t> offsets_;
-  std::vector<std::int32_t> indices_;
-  std::vector<std::vector<std::int32_t>> blockIndices_;  ///< per thread: its block of rows (grown only)
-  std::vector<std::size_t> blockCount_;                  ///< per thread: the entries of its block
+  std::vector<std::int32_t> indices_;        ///< the rows, then unused room (grown only)
+  std::vector<std::size_t> regionStart_;     ///< room of region b: [regionStart_[b], regionStart_[b + 1])
+  std::vector<std::size_t> regionFill_;      ///< entries region b listed (more than its room: retry)
+  double pairsPerRow_ = 0.0;                 ///< of the last build: sizes the rooms of the next
 };
 
 // ---- inline implementation ----
@@ -92,45 +86,24 @@ inline int CellList::cellCoordZ(double z) const {
   return c < 0 ? 0 : (c >= nz_ ? nz_ - 1 : c);
 }
 
-template <class Rows>
-void CellList::forEachCandidateRange(const Vec2& x, Rows&& rows) const {
-  const int cx = cellCoordX(x.x()), cz = cellCoordZ(x.y());
-  const int xa = cx > 0 ? cx - 1 : 0, xb = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
-  const int za = cz > 0 ? cz - 1 : 0, zb = cz + 1 < nz_ ? cz + 1 : nz_ - 1;
-  for (int iz = za; iz <= zb; ++iz)
-    rows(cellStart_[static_cast<std::size_t>(iz * nx_ + xa)], cellStart_[static_cast<std::size_t>(iz * nx_ + xb + 1)]);
-}
-
 template <class F>
 void CellList::forEachWithin(const Vec2& x, double radius, F&& f) const {
   const double r2 = radius * radius;
-  forEachCandidateRange(x, [&](std::int32_t first, std::int32_t last) {
+  const auto& pts = *points_;
+  const int cx = cellCoordX(x.x()), cz = cellCoordZ(x.y());
+  const int xa = cx > 0 ? cx - 1 : 0, xb = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
+  const int za = cz > 0 ? cz - 1 : 0, zb = cz + 1 < nz_ ? cz + 1 : nz_ - 1;
+  for (int iz = za; iz <= zb; ++iz) {
+    const std::int32_t first = cellStart_[static_cast<std::size_t>(iz * nx_ + xa)];
+    const std::int32_t last = cellStart_[static_cast<std::size_t>(iz * nx_ + xb + 1)];
     for (std::int32_t s = first; s < last; ++s) {
-      const Vec2& r = sortedPoints_[static_cast<std::size_t>(s)];
-      const double dx = r.x() - x.x();
-      const double dz = r.y() - x.y();
+      const std::int32_t j = sorted_[static_cast<std::size_t>(s)];
+      const double dx = pts[static_cast<std::size_t>(j)].x() - x.x();
+      const double dz = pts[static_cast<std::size_t>(j)].y() - x.y();
       const double d2 = dx * dx + dz * dz;
-      if (d2 < r2) f(sorted_[static_cast<std::size_t>(s)], dx, dz, d2);
+      if (d2 < r2) f(j, dx, dz, d2);
     }
-  });
-}
-
-inline std::size_t CellList::appendWithin(const Vec2& x, double radius, std::vector<std::int32_t>& out,
-                                          std::size_t count) const {
-  const double r2 = radius * radius;
-  forEachCandidateRange(x, [&](std::int32_t first, std::int32_t last) {
-    const std::size_t room = count + static_cast<std::size_t>(last - first);
-    if (out.size() < room) out.resize(std::max(room, 2 * out.size()));
-    std::int32_t* const o = out.data();
-    for (std::int32_t s = first; s < last; ++s) {
-      const Vec2& r = sortedPoints_[static_cast<std::size_t>(s)];
-      const double dx = r.x() - x.x();
-      const double dz = r.y() - x.y();
-      o[count] = sorted_[static_cast<std::size_t>(s)];
-      count += dx * dx + dz * dz < r2 ? 1 : 0;
-    }
-  });
-  return count;
+  }
 }
 
 }  // namespace mlpgr::particles

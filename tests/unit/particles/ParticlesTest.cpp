@@ -63,10 +63,11 @@ TEST(CellList, MatchesBruteForceOnRandomCloud) {
 }
 
 TEST(NeighbourList, RowsAreTheCellListsVisitsInOrderOnAnyNumberOfThreads) {
-  // The list is built in one pass, each thread's block of rows in a buffer of its own, then the
-  // blocks are joined: every row must be exactly forEachWithin's visits (same order, which the sums
-  // of the solver depend on), whatever the team size, with and without a barrier, and when the same
-  // list is rebuilt for a larger and a smaller cloud (the buffers are reused).
+  // The list is built in one pass, each thread's region of rows in its own room of one buffer,
+  // then the regions are moved together (a build whose rooms were too small runs again): every row
+  // must be exactly forEachWithin's visits (same order, which the sums of the solver depend on),
+  // whatever the team size, with and without a barrier, at the first build (no room yet) and when the
+  // same list is rebuilt for a denser and a sparser cloud.
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double radius = 0.07;
@@ -99,7 +100,9 @@ TEST(NeighbourList, RowsAreTheCellListsVisitsInOrderOnAnyNumberOfThreads) {
         }
         EXPECT_EQ(list.totalPairs(), pairs);
         EXPECT_EQ(list.hiddenPairs(), hidden);
-        if (withBarrier) EXPECT_GT(hidden, 100u);  // the barrier cuts real pairs
+        if (withBarrier) {
+          EXPECT_GT(hidden, 100u);  // the barrier cuts real pairs
+        }
       }
     }
   }
