@@ -94,7 +94,7 @@ bool NeighbourList::fillRegions(const CellList& cells, double radius, bool filte
   regionStart_.assign(regions + 1, 0);
   for (std::size_t b = 0; b < regions; ++b) {
     const auto rows = static_cast<double>(firstRow(b + 1) - firstRow(b));
-    regionStart_[b + 1] = regionStart_[b] + static_cast<std::size_t>(rows * (1.05 * pairsPerRow_ + 1.0)) + 16;
+    regionStart_[b + 1] = regionStart_[b] + static_cast<std::size_t>(rows * 1.03 * pairsPerRow_) + 64;
   }
   if (indices_.size() < regionStart_[regions]) indices_.resize(regionStart_[regions]);
   regionFill_.assign(regions, 0);
@@ -127,7 +127,7 @@ bool NeighbourList::fillRegions(const CellList& cells, double radius, bool filte
     if (rows > 0) busiest = std::max(busiest, static_cast<double>(regionFill_[b]) / static_cast<double>(rows));
     fits = fits && regionFill_[b] <= regionStart_[b + 1] - regionStart_[b];
   }
-  pairsPerRow_ = busiest;  // the next rooms: the most crowded region's pairs per row, 5 % more
+  pairsPerRow_ = busiest;  // the next rooms: the most crowded region's pairs per row, 3 % more
   return fits;
 }
 
