@@ -31,6 +31,19 @@ struct PressureEquation::RowWork {
   }
 };
 
+namespace {
+
+/// The calling thread's row workspace, kept from one assembly to the next (its arrays grown only: no
+/// allocation in the step loop after warm-up), with its fallback counts zeroed.
+template <class Work>
+Work& threadWork() {
+  static thread_local Work work;
+  work.lowerOrder = work.shepard = work.empty = 0;
+  return work;
+}
+
+}  // namespace
+
 PressureEquation::PressureEquation(PressureEquationSettings settings)
     : settings_(settings), mls_(settings.basis) {
   const int K = settings_.circlePoints;
@@ -227,7 +240,7 @@ void PressureEquation::assemble(const particles::ParticleSet& set, const std::ve
   std::size_t lowerOrder = 0, shepard = 0, empty = 0;
 #pragma omp parallel reduction(+ : lowerOrder, shepard, empty)
   {
-    RowWork w;
+    RowWork& w = threadWork<RowWork>();
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       int* col = matrix_.rowColumns(i);
@@ -289,7 +302,7 @@ void PressureEquation::laplacian(const particles::ParticleSet& set, const std::v
   out.assign(n, Vec2::Zero());
 #pragma omp parallel
   {
-    RowWork w;
+    RowWork& w = threadWork<RowWork>();
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       if (set.kind[i] != Kind::Inner) continue;
