@@ -181,8 +181,8 @@ void BM_VelocityInterpolation(benchmark::State& state) {
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i)
       if (t.set.kind[i] == particles::Kind::Inner)
-        result[i] = interpolation.interpolate(targets[i], i, t.neighbours.begin(i), t.neighbours.end(i), sites,
-                                              velocity, all);
+        result[i] = interpolation.interpolate(targets[i], i, t.neighbours.begin(i), t.neighbours.end(i),
+                                              sites, velocity, all);
     benchmark::DoNotOptimize(result.data());
   }
   perParticle(state, n);

@@ -8,7 +8,8 @@ namespace mlpgr::method {
 // Kernels.hpp, in the same order (this file is compiled without contraction), and take the branches
 // of those functions as selects: the values are theirs bit for bit.
 
-MLPGR_SIMD_CLONES void cubicSplinesOfSquaredDistances(const double* d2, std::size_t n, double radius, double* w) {
+MLPGR_SIMD_CLONES void cubicSplinesOfSquaredDistances(const double* d2, std::size_t n, double radius,
+                                                      double* w) {
 #pragma omp simd
   for (std::size_t k = 0; k < n; ++k) {
     const double s = std::sqrt(d2[k]) / radius;

@@ -281,7 +281,8 @@ inline __attribute__((always_inline)) bool invertCircleMoments(double conditionL
                  a22 = m[5 * P + p];
     // Ldlt3's pivot choice: no swap in its first step, a swap of qx and qz in its second where
     // sum w qz^2 is the larger.
-    const double firstPivotElsewhere = std::abs(a11) > std::abs(a00) || std::abs(a22) > std::abs(a00) ? 1.0 : 0.0;
+    const double firstPivotElsewhere =
+        std::abs(a11) > std::abs(a00) || std::abs(a22) > std::abs(a00) ? 1.0 : 0.0;
     const bool swap = std::abs(a22) > std::abs(a11);
     const double b10 = swap ? a20 : a10, b20 = swap ? a10 : a20;
     const double b11 = swap ? a22 : a11, b22 = swap ? a11 : a22;

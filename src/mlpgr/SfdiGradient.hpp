@@ -27,19 +27,19 @@ namespace mlpgr::method {
 enum class SfdiWeight { CubicSpline, Gaussian };
 
 /// The neighbours of one stencil in support, in the list's order: index, offset from the point [m],
-/// squared distance [m^2] and weight (grown only: no allocation after warm-up).
+/// squared distance [m^2] and weight (grown only: no allocation after warm-up). Used by the SFDI
+/// gradients and the IMLPG_R interpolation (VelocityInterpolation).
 struct SfdiStencil {
   std::size_t count = 0;
   std::vector<std::int32_t> node;
   std::vector<double> dx, dz, d2, weight;
-  void reserve(std::size_t n);
-  void add(std::int32_t j, double x, double z, double squaredDistance) {
-    node[count] = j;
-    dx[count] = x;
-    dz[count] = z;
-    d2[count] = squaredDistance;
-    ++count;
-  }
+
+  /// Replaces the stencil by the neighbours j in [begin, end) with include(j) and
+  /// |r_j - centre|^2 < r2max, without the centre itself (distance 0) unless `withCentre`; the
+  /// weights are left to the caller.
+  template <class Include>
+  void gather(const Vec2& centre, const std::int32_t* begin, const std::int32_t* end,
+              const std::vector<Vec2>& positions, Include&& include, double r2max, bool withCentre);
 };
 
 class SfdiGradient {

@@ -12,27 +12,35 @@ inline double SfdiGradient::weight(double distance) const {
   return weight_ == SfdiWeight::CubicSpline ? cubicSpline(s) : truncatedGaussian(s, alpha_, gaussianTail_);
 }
 
-inline void SfdiStencil::reserve(std::size_t n) {
+template <class Include>
+void SfdiStencil::gather(const Vec2& centre, const std::int32_t* begin, const std::int32_t* end,
+                         const std::vector<Vec2>& positions, Include&& include, double r2max,
+                         bool withCentre) {
+  const auto capacity = static_cast<std::size_t>(end - begin);
+  if (node.size() < capacity) {
+    node.resize(capacity);
+    for (auto* v : {&dx, &dz, &d2, &weight}) v->resize(capacity);
+  }
   count = 0;
-  if (node.size() >= n) return;
-  node.resize(n);
-  for (auto* v : {&dx, &dz, &d2, &weight}) v->resize(n);
+  for (const std::int32_t* jp = begin; jp != end; ++jp) {
+    const auto j = static_cast<std::size_t>(*jp);
+    if (!include(j)) continue;
+    const Vec2 d = positions[j] - centre;
+    const double squared = d.squaredNorm();
+    if (withCentre ? !(squared < r2max) : (squared >= r2max || squared <= 0.0)) continue;
+    node[count] = *jp;
+    dx[count] = d.x();
+    dz[count] = d.y();
+    d2[count] = squared;
+    ++count;
+  }
 }
 
 template <class Include>
 const SfdiStencil& SfdiGradient::stencil(const Vec2& xi, const std::int32_t* begin, const std::int32_t* end,
                                          const std::vector<Vec2>& positions, Include&& include) const {
   static thread_local SfdiStencil scratch;  // one per thread: the gradients run in OpenMP loops
-  scratch.reserve(static_cast<std::size_t>(end - begin));
-  const double r2max = radius_ * radius_;
-  for (const std::int32_t* jp = begin; jp != end; ++jp) {
-    const auto j = static_cast<std::size_t>(*jp);
-    if (!include(j)) continue;
-    const Vec2 d = positions[j] - xi;
-    const double d2 = d.squaredNorm();
-    if (d2 >= r2max || d2 <= 0.0) continue;
-    scratch.add(*jp, d.x(), d.y(), d2);
-  }
+  scratch.gather(xi, begin, end, positions, include, radius_ * radius_, false);
   double* const w = scratch.weight.data();
   if (weight_ == SfdiWeight::CubicSpline)
     cubicSplinesOfSquaredDistances(scratch.d2.data(), scratch.count, radius_, w);

@@ -33,15 +33,7 @@ class VelocityInterpolation {
     // the list's order (the sums of one site at a time, bit for bit).
     static thread_local SfdiStencil sitesInSupport;  // one per thread: called in OpenMP loops
     SfdiStencil& st = sitesInSupport;
-    st.reserve(static_cast<std::size_t>(end - begin));
-    const double r2max = support_ * support_;
-    for (const std::int32_t* jp = begin; jp != end; ++jp) {
-      const auto j = static_cast<std::size_t>(*jp);
-      if (!include(j)) continue;
-      const Vec2 d = sites[j] - target;
-      const double d2 = d.squaredNorm();
-      if (d2 < r2max) st.add(*jp, d.x(), d.y(), d2);
-    }
+    st.gather(target, begin, end, sites, include, support_ * support_, true);
     truncatedGaussiansOfSquaredDistances(st.d2.data(), st.count, support_, alpha_, tail_, st.weight.data());
     double sumW = 0.0;
     Vec2 sumU = Vec2::Zero(), sumD = Vec2::Zero();

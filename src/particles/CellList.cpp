@@ -90,7 +90,7 @@ bool NeighbourList::fillRegions(const CellList& cells, double radius, bool filte
   const auto& pts = cells.points();
   const std::size_t n = pts.size();
   const auto regions = static_cast<std::size_t>(threadCount());
-  const auto firstRow = [n, regions](std::size_t b) { return n * b / regions; };
+  const auto firstRow = [n, regions](std::size_t b) { return firstRowOf(b, n, regions); };
   regionStart_.assign(regions + 1, 0);
   for (std::size_t b = 0; b < regions; ++b) {
     const auto rows = static_cast<double>(firstRow(b + 1) - firstRow(b));
@@ -124,7 +124,8 @@ bool NeighbourList::fillRegions(const CellList& cells, double radius, bool filte
   double busiest = 0.0;
   for (std::size_t b = 0; b < regions; ++b) {
     const std::size_t rows = firstRow(b + 1) - firstRow(b);
-    if (rows > 0) busiest = std::max(busiest, static_cast<double>(regionFill_[b]) / static_cast<double>(rows));
+    if (rows > 0)
+      busiest = std::max(busiest, static_cast<double>(regionFill_[b]) / static_cast<double>(rows));
     fits = fits && regionFill_[b] <= regionStart_[b + 1] - regionStart_[b];
   }
   pairsPerRow_ = busiest;  // the next rooms: the most crowded region's pairs per row, 3 % more
@@ -135,9 +136,10 @@ void NeighbourList::joinRegions() {
   const std::size_t n = offsets_.size() - 1, regions = regionFill_.size();
   std::size_t joined = 0;  // entries of the regions before b, now at the front of indices_
   for (std::size_t b = 0; b < regions; ++b) {
-    const std::size_t first = n * b / regions, last = n * (b + 1) / regions;
+    const std::size_t first = firstRowOf(b, n, regions), last = firstRowOf(b + 1, n, regions);
     if (joined != regionStart_[b])
-      std::memmove(indices_.data() + joined, indices_.data() + regionStart_[b], regionFill_[b] * sizeof(std::int32_t));
+      std::memmove(indices_.data() + joined, indices_.data() + regionStart_[b],
+                   regionFill_[b] * sizeof(std::int32_t));
     for (std::size_t i = first; i < last; ++i) offsets_[i + 1] += static_cast<std::int64_t>(joined);
     joined += regionFill_[b];
   }

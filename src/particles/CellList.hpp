@@ -65,6 +65,10 @@ class NeighbourList {
                    std::size_t& hiddenCount);
   /// Moves the regions together (in order) and makes offsets_ absolute.
   void joinRegions();
+  /// The first of the `rows` rows that region b of `regions` lists (consecutive rows per region).
+  static std::size_t firstRowOf(std::size_t b, std::size_t rows, std::size_t regions) {
+    return rows * b / regions;
+  }
   double radius_ = 0.0;
   std::size_t hidden_ = 0;
   std::vector<std::uint8_t> near_;
