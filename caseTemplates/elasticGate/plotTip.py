@@ -6,7 +6,9 @@ Reads, in the case folder given (default: this script's folder):
                           (dx dz) m" (5 significant digits, every step);
   ../shared/validation/antoci2007/tipDisplacement{X,Y}.csv  (experiment, "t, d" rows, not copied here:
                           see SOURCE.md there; pass -reference DIR when the folder is elsewhere).
-Writes figures/tipX.png and figures/tipY.png and prints the peaks of both curves.
+Writes figures/tipX.png and figures/tipY.png and prints the peaks of both curves. `-also DIR LABEL`
+(repeatable) draws the tip of another run of the case beside it, e.g. a copy with another E;
+`-label` names the first curve and `-suffix` is added to the file names (tipX<suffix>.png).
 Needs Debian's /usr/bin/python3 (matplotlib).
 """
 import argparse
@@ -57,32 +59,41 @@ def main():
   parser.add_argument("case", nargs="?", default=here)
   parser.add_argument("-reference", default=None, help="folder of tipDisplacement{X,Y}.csv")
   parser.add_argument("-o", default=None, help="output folder (default: <case>/figures)")
+  parser.add_argument("-label", default="mlpgrFsi (co-rotational beam)", help="legend of the case's curve")
+  parser.add_argument("-also", nargs=2, action="append", default=[], metavar=("DIR", "LABEL"),
+                      help="another run of the case to draw beside it")
+  parser.add_argument("-suffix", default="", help="added to the figure names")
   args = parser.parse_args()
   reference = args.reference or os.path.normpath(
       os.path.join(here, "..", "..", "..", "shared", "validation", "antoci2007"))
   out = args.o or os.path.join(args.case, "figures")
   os.makedirs(out, exist_ok=True)
-  t, x, y = readLog(os.path.join(args.case, "log.mlpgrFsiFoam"))
-  if not t:
-    raise SystemExit("plotTip: no co-rotational tip lines in log.mlpgrFsiFoam")
-  for name, values, label in (("X", x, "horizontal"), ("Y", y, "vertical")):
+  runs = []
+  for case, legend in [(args.case, args.label)] + [tuple(a) for a in args.also]:
+    t, x, y = readLog(os.path.join(case, "log.mlpgrFsiFoam"))
+    if not t:
+      raise SystemExit("plotTip: no co-rotational tip lines in %s/log.mlpgrFsiFoam" % case)
+    runs.append((legend, t, {"X": x, "Y": y}))
+  for name, label in (("X", "horizontal"), ("Y", "vertical")):
     plt.figure(figsize=(6.4, 4.0))
-    plt.plot(t, values, label="mlpgrFsi (co-rotational beam)")
+    for legend, t, values in runs:
+      plt.plot(t, values[name], label=legend)
     csv = os.path.join(reference, "tipDisplacement%s.csv" % name)
     if os.path.exists(csv):
       te, de = readCsv(csv)
       plt.plot(te, de, "o", markersize=3, label="experiment (Antoci et al. 2007)")
       p, tp = peak(te, de)
       print("experiment %s: peak %.4f m at %.3f s" % (name, p, tp))
-    p, tp = peak(t, values)
-    print("mlpgrFsi   %s: peak %.4f m at %.4f s" % (name, p, tp))
+    for legend, t, values in runs:
+      p, tp = peak(t, values[name])
+      print("mlpgrFsi   %s: peak %.4f m at %.4f s (%s)" % (name, p, tp, legend))
     plt.xlabel("t [s]")
     plt.ylabel("%s tip displacement [m]" % label)
-    plt.xlim(0, max(t))
+    plt.xlim(0, max(max(t) for _, t, _ in runs))
     plt.grid(alpha=0.3)
     plt.legend()
     plt.tight_layout()
-    plt.savefig(os.path.join(out, "tip%s.png" % name), dpi=110)
+    plt.savefig(os.path.join(out, "tip%s%s.png" % (name, args.suffix)), dpi=110)
     plt.close()
 
 

@@ -1,7 +1,8 @@
 #pragma once
 // Internal to src/beam: the line shared by the linear (BeamModel) and the co-rotational
 // (CorotationalBeam) models, a length L [m] cut into N equal elements with nodes at s = n L / N,
-// and the checks of its size and supports. Messages name the plate ("plate 'name': ...").
+// the checks of its size and supports, and Gauss-Legendre quadrature on an element. Messages name
+// the plate ("plate 'name': ...").
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,9 @@ namespace mlpgr::beam::line {
 
 /// Shortest decimal text of v, for messages.
 std::string formatNumber(double v);
+
+/// Gauss-Legendre points on [0, 1] and their weights (summing to 1), n >= 1, by Newton iteration on P_n.
+void gaussLegendre(int n, std::vector<double>& points, std::vector<double>& weights);
 
 /// Throws InputError unless `value` > 0: "plate 'name': the <what> must be > 0 <unit>, got v".
 void requirePositive(const std::string& name, const std::string& what, const std::string& unit, double value);

@@ -24,36 +24,7 @@ const char* supportTypeName(SupportType type) {
 namespace {
 
 using line::formatNumber;
-
-/// Legendre polynomial P_n(x) and its derivative (three-term recurrence).
-std::pair<double, double> legendre(int n, double x) {
-  double previous = 1.0;
-  double value = x;
-  for (int k = 2; k <= n; ++k) {
-    const double next = ((2.0 * k - 1.0) * x * value - (k - 1.0) * previous) / k;
-    previous = value;
-    value = next;
-  }
-  return {value, n * (x * value - previous) / (x * x - 1.0)};
-}
-
-/// Gauss-Legendre points on [0, 1] and their weights (summing to 1), by Newton iteration on P_n.
-void gaussLegendre(int n, std::vector<double>& points, std::vector<double>& weights) {
-  points.assign(n, 0.0);
-  weights.assign(n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(pi * (i + 0.75) / (n + 0.5));
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      const auto [p, dp] = legendre(n, x);
-      const double dx = p / dp;
-      x -= dx;
-      if (std::fabs(dx) < 1e-15) break;
-    }
-    const double dp = legendre(n, x).second;
-    points[i] = 0.5 * (1.0 - x);
-    weights[i] = 1.0 / ((1.0 - x * x) * dp * dp);  // 2 / ((1 - x^2) P_n'^2) on [-1, 1], halved
-  }
-}
+using line::gaussLegendre;
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 // beamModes: dry natural frequencies of every plate of constant/structureProperties, with the
-// analytic Euler-Bernoulli values beside them for clamped-free plates.
+// analytic Euler-Bernoulli values beside them for clamped-free plates, and on request the static
+// deflection under still water to a given level (beam/StillWaterStatics: the quasi-static bound of a
+// fluid-structure case).
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
@@ -9,18 +11,21 @@
 #include <string>
 
 #include "beam/BeamConfig.hpp"
+#include "beam/StillWaterStatics.hpp"
 #include "core/Error.hpp"
+#include "mlpgr/FluidConfig.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
 using mlpgr::beam::BeamModel;
 using mlpgr::beam::PlateConfig;
 using mlpgr::beam::SupportType;
+using mlpgr::Vec2;
 
 namespace {
 
 const char* const usage =
-    "Usage: beamModes [-case DIR] [-modes N] [-spacing DX] [-help]\n"
+    "Usage: beamModes [-case DIR] [-modes N] [-spacing DX] [-waterLevel Z [-waterSide SIDE]] [-help]\n"
     "Prints, for each plate of DIR/constant/structureProperties, the bending stiffness EI, the mass\n"
     "per length m, the element count and the first N dry natural frequencies [Hz] of the beam model;\n"
     "for clamped-free plates also the analytic Euler-Bernoulli values (beta_n L = 1.8751, 4.6941, ...).\n"
@@ -28,6 +33,11 @@ const char* const usage =
     "  -modes N      number of modes (default 5)\n"
     "  -spacing DX   particle spacing [m] for plates with 'elements 0' (default: dx of\n"
     "                DIR/system/seedParticlesDict)\n"
+    "  -waterLevel Z also the static deflection of each plate under still water up to z = Z [m] on\n"
+    "                one face (rho and g of DIR/constant/physicalProperties, the plate's weight, its\n"
+    "                theory: linear, or corotational with the pressure at the deflected depth)\n"
+    "  -waterSide S  the face the water is on: negative (default) or positive, relative to the plate's\n"
+    "                normal e_n = direction turned +90 degrees\n"
     "  -help         print this help\n";
 
 /// The n-th root (n >= 1) of cos(x) cosh(x) = -1, i.e. of cos(x) + 1/cosh(x) = 0, by bisection near
@@ -106,7 +116,48 @@ void printPlate(const PlateConfig& plate, double spacing, int modeCount) {
   }
 }
 
-int run(const fs::path& caseDir, int modeCount, double spacing) {
+/// Still water on one face, or none (level not given).
+struct WaterRequest {
+  bool given = false;
+  double level = 0.0;
+  bool onPositiveSide = false;
+};
+
+/// The plate's static deflection under the still water: about ten rows of s, displacement, pressure.
+void printStillWaterDeflection(const PlateConfig& plate, double spacing,
+                               const mlpgr::beam::StillWater& water) {
+  const auto d = mlpgr::beam::deflectionUnderStillWater(plate, spacing, water);
+  std::cout << format("  still water to z = %g m on the ", water.level)
+            << (water.onPositiveSide ? "+e_n" : "-e_n") << " face"
+            << format(" (rho %g kg/m^3, |g| %g m/s^2), ", water.density, water.gravity.norm())
+            << mlpgr::beam::beamTheoryName(plate.theory) << " theory, " << d.passes
+            << (d.passes == 1 ? " pass" : " passes") << ":\n"
+            << "    s [m]        dx [m]         dz [m]         p [Pa]\n";
+  const std::size_t last = d.arc.size() - 1;
+  const std::size_t stride = std::max<std::size_t>(1, (last + 9) / 10);
+  const auto printRow = [&](std::size_t i) {
+    const Vec2 u = d.displacement[i] + Vec2(0.0, 0.0);  // + 0: no "-0" printed
+    std::cout << format("    %-12.6g %-14.6e ", d.arc[i], u.x()) << format("%-14.6e %.6g\n", u.y(), d.pressure[i]);
+  };
+  for (std::size_t i = 0; i < last; i += stride) printRow(i);
+  printRow(last);
+}
+
+mlpgr::beam::StillWater stillWater(const fs::path& caseDir, const WaterRequest& request) {
+  mlpgr::io::Diagnostics diagnostics;
+  std::vector<mlpgr::io::EffectiveSetting> settings;
+  std::vector<std::shared_ptr<mlpgr::io::Dictionary>> dictionaries;
+  const auto fluid = mlpgr::method::readFluidConfig(caseDir, diagnostics, settings, dictionaries);
+  diagnostics.throwIfErrors();
+  mlpgr::beam::StillWater water;
+  water.level = request.level;
+  water.density = fluid.physical.rho;
+  water.gravity = fluid.physical.g;
+  water.onPositiveSide = request.onPositiveSide;
+  return water;
+}
+
+int run(const fs::path& caseDir, int modeCount, double spacing, const WaterRequest& water) {
   if (!fs::is_directory(caseDir))
     throw mlpgr::InputError("case directory " + caseDir.string() + " not found");
   if (!fs::exists(caseDir / "constant" / "structureProperties")) {
@@ -119,7 +170,10 @@ int run(const fs::path& caseDir, int modeCount, double spacing) {
   const auto config = mlpgr::beam::readStructureProperties(caseDir, diagnostics, settings, dictionaries);
   diagnostics.throwIfErrors();
   if (spacing <= 0.0) spacing = caseSpacing(caseDir);
-  for (const auto& plate : config.plates) printPlate(plate, spacing, modeCount);
+  for (const auto& plate : config.plates) {
+    printPlate(plate, spacing, modeCount);
+    if (water.given) printStillWaterDeflection(plate, spacing, stillWater(caseDir, water));
+  }
   return 0;
 }
 
@@ -130,7 +184,9 @@ int main(int argc, char** argv) {
   options.add_options()("help", "print this help and exit")(
       "case", po::value<std::string>()->default_value("."), "case directory")(
       "modes", po::value<int>()->default_value(5), "number of modes")(
-      "spacing", po::value<double>()->default_value(0.0), "particle spacing [m]");
+      "spacing", po::value<double>()->default_value(0.0), "particle spacing [m]")(
+      "waterLevel", po::value<double>(), "still-water level z [m]")(
+      "waterSide", po::value<std::string>()->default_value("negative"), "negative or positive (e_n)");
   po::variables_map args;
   try {
     const int style = po::command_line_style::unix_style | po::command_line_style::allow_long_disguise;
@@ -149,8 +205,17 @@ int main(int argc, char** argv) {
     std::cerr << "beamModes: -modes must be >= 1, got " << modes << "\n" << usage;
     return 1;
   }
+  WaterRequest water;
+  water.given = args.count("waterLevel") > 0;
+  if (water.given) water.level = args["waterLevel"].as<double>();
+  const std::string side = args["waterSide"].as<std::string>();
+  if (side != "negative" && side != "positive") {
+    std::cerr << "beamModes: -waterSide must be negative or positive, got '" << side << "'\n" << usage;
+    return 1;
+  }
+  water.onPositiveSide = side == "positive";
   try {
-    return run(args["case"].as<std::string>(), modes, args["spacing"].as<double>());
+    return run(args["case"].as<std::string>(), modes, args["spacing"].as<double>(), water);
   } catch (const std::exception& e) {
     std::cerr << "beamModes: error:\n" << e.what() << "\n";
     return 1;

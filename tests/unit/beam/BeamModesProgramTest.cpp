@@ -1,5 +1,6 @@
 // The beamModes program on a small case: a clamped-free plate, its first frequency against the
-// analytic Euler-Bernoulli value, -help, and a bad case.
+// analytic Euler-Bernoulli value, its deflection under still water against the closed form, -help,
+// and bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -70,6 +71,34 @@ TEST(BeamModesProgram, PrintsTheFirstFrequencyOfACantilever) {
   const double exact = betaL * betaL * std::sqrt(1000.0 / 20.0) / (2.0 * 3.14159265358979 * 0.25);
   EXPECT_NEAR(std::stod(match[1].str()), exact, 1e-6 * exact) << r.output;
   EXPECT_NEAR(std::stod(match[2].str()), exact, 1e-6 * exact) << r.output;
+}
+
+TEST(BeamModesProgram, PrintsTheDeflectionUnderStillWater) {
+  // Water to the top (z = 0.5 m), no physicalProperties: rho = 1000 kg/m^3, g = 9.81 m/s^2. The
+  // triangular load q0 = rho g L = 4905 Pa gives the tip deflection q0 L^4 / (30 EI) = 0.01021875 m
+  // (nodally exact for Hermite elements) along e_n = (-1 0) with the water on the -e_n face; the
+  // weight acts along the plate. 1e-6 relative covers the 7 printed digits.
+  const fs::path dir = writeCase(cantilever);
+  const RunResult r = runBeamModes("-case '" + dir.string() + "' -modes 1 -waterLevel 0.5");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("still water to z = 0.5 m on the -e_n face"), std::string::npos) << r.output;
+  std::smatch match;
+  const std::regex tipRow(R"(\n\s+0\.5\s+([-0-9.eE+]+)\s+([-0-9.eE+]+)\s+0\n)");  // s, dx, dz, p = 0
+  ASSERT_TRUE(std::regex_search(r.output, match, tipRow))
+      << r.output;
+  const double exact = 4905.0 * std::pow(0.5, 4) / (30.0 * 1000.0);
+  EXPECT_NEAR(std::stod(match[1].str()), -exact, 1e-6 * exact) << r.output;
+  EXPECT_EQ(std::stod(match[2].str()), 0.0) << r.output;
+  const RunResult flipped =
+      runBeamModes("-case '" + dir.string() + "' -modes 1 -waterLevel 0.5 -waterSide positive");
+  ASSERT_EQ(flipped.exitCode, 0) << flipped.output;
+  ASSERT_TRUE(std::regex_search(flipped.output, match, tipRow))
+      << flipped.output;
+  EXPECT_NEAR(std::stod(match[1].str()), exact, 1e-6 * exact) << flipped.output;
+  const RunResult bad = runBeamModes("-case '" + dir.string() + "' -waterLevel 0.5 -waterSide left");
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.output.find("-waterSide must be negative or positive, got 'left'"), std::string::npos)
+      << bad.output;
 }
 
 TEST(BeamModesProgram, HelpAndBadInput) {

@@ -1,5 +1,5 @@
 mlpgr_test(beamTests
-  SOURCES BeamStaticTest.cpp BeamModalTest.cpp HhtIntegratorTest.cpp BeamConfigTest.cpp
+  SOURCES BeamStaticTest.cpp BeamModalTest.cpp HhtIntegratorTest.cpp BeamConfigTest.cpp StillWaterStaticsTest.cpp
   DEPENDS mlpgr::beam
   LABEL unit TIMEOUT 60)
 mlpgr_test(corotationalBeamTests SOURCES CorotationalBeamTest.cpp DEPENDS mlpgr::beam LABEL unit TIMEOUT 120)
