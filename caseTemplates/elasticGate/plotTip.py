@@ -8,7 +8,8 @@ Reads, in the case folder given (default: this script's folder):
                           see SOURCE.md there; pass -reference DIR when the folder is elsewhere).
 Writes figures/tipX.png and figures/tipY.png and prints the peaks of both curves. `-also DIR LABEL`
 (repeatable) draws the tip of another run of the case beside it, e.g. a copy with another E;
-`-label` names the first curve and `-suffix` is added to the file names (tipX<suffix>.png).
+`-label` names the first curve and `-suffix` is added to the file names (tipX<suffix>.png);
+`-bound X Y LABEL` (repeatable) draws a static tip position as a dashed line.
 Needs Debian's /usr/bin/python3 (matplotlib).
 """
 import argparse
@@ -63,6 +64,8 @@ def main():
   parser.add_argument("-also", nargs=2, action="append", default=[], metavar=("DIR", "LABEL"),
                       help="another run of the case to draw beside it")
   parser.add_argument("-suffix", default="", help="added to the figure names")
+  parser.add_argument("-bound", nargs=3, action="append", default=[], metavar=("X", "Y", "LABEL"),
+                      help="a static tip position (e.g. from beamModes -waterLevel) drawn as a dashed line")
   args = parser.parse_args()
   reference = args.reference or os.path.normpath(
       os.path.join(here, "..", "..", "..", "shared", "validation", "antoci2007"))
@@ -78,6 +81,9 @@ def main():
     plt.figure(figsize=(6.4, 4.0))
     for legend, t, values in runs:
       plt.plot(t, values[name], label=legend)
+    for bound in args.bound:
+      plt.axhline(float(bound[0 if name == "X" else 1]), linestyle="--", linewidth=1, color="grey",
+                  label=bound[2])
     csv = os.path.join(reference, "tipDisplacement%s.csv" % name)
     if os.path.exists(csv):
       te, de = readCsv(csv)

@@ -25,20 +25,24 @@ struct PlateFrame {
   Vec2 vectorToGlobal(const Vec2& local) const { return local.x() * tangent + local.y() * lateral; }
 };
 
-/// Hydrostatic pressure [Pa] at x: rho g.(x - x_s) below the free surface, 0 above it.
-double pressureAt(const StillWater& water, const Vec2& x) {
-  return water.density * std::max(0.0, water.gravity.dot(x - Vec2(0.0, water.level)));
+/// Hydrostatic pressure [Pa] at x under a free surface at z = level: rho g.(x - x_s), 0 above it.
+double hydrostatic(const StillWater& water, double level, const Vec2& x) {
+  return water.density * std::max(0.0, water.gravity.dot(x - Vec2(0.0, level)));
 }
 
-/// q [Pa] along e_n of a pressure p on the wet face: water on the -e_n side pushes along +e_n.
-double loadAlongNormal(const StillWater& water, double p) { return water.onPositiveSide ? -p : p; }
+/// Net pressure [Pa] along e_n at x: water on the -e_n face pushes along +e_n.
+double netLoadAt(const StillWater& water, const Vec2& x) {
+  const double wet = hydrostatic(water, water.level, x);
+  const double other = water.otherSideLevel ? hydrostatic(water, *water.otherSideLevel, x) : 0.0;
+  return water.onPositiveSide ? other - wet : wet - other;
+}
 
 StillWaterDeflection linearDeflection(const PlateConfig& plate, double spacing, const StillWater& water,
                                       const PlateFrame& frame) {
   const BeamModel beam = makeBeamModel(plate, spacing);
   const double weight = beam.massPerLength() * water.gravity.dot(frame.lateral);
   const auto load = [&](double s) {
-    return loadAlongNormal(water, pressureAt(water, frame.toGlobal(Vec2(s, 0.0)))) + weight;
+    return netLoadAt(water, frame.toGlobal(Vec2(s, 0.0))) + weight;
   };
   const Vector w = beam.solveStatic(beam.loadFromFunction(load, kGaussPoints));
   StillWaterDeflection out;
@@ -47,7 +51,7 @@ StillWaterDeflection linearDeflection(const PlateConfig& plate, double spacing, 
     const Vec2 displacement = beam.deflectionAt(w, s) * frame.lateral;
     out.arc.push_back(s);
     out.displacement.push_back(displacement);
-    out.pressure.push_back(pressureAt(water, frame.toGlobal(Vec2(s, 0.0)) + displacement));
+    out.netLoad.push_back(netLoadAt(water, frame.toGlobal(Vec2(s, 0.0)) + displacement));
   }
   out.passes = 1;
   return out;
@@ -73,7 +77,7 @@ StillWaterDeflection corotationalDeflection(const PlateConfig& plate, double spa
   StillWaterDeflection out;
   for (out.passes = 1; out.passes <= kMaxPasses; ++out.passes) {
     for (std::size_t k = 0; k < arc.size(); ++k)
-      q[k] = loadAlongNormal(water, pressureAt(water, frame.toGlobal(beam.positionAt(u, arc[k]))));
+      q[k] = netLoadAt(water, frame.toGlobal(beam.positionAt(u, arc[k])));
     beam.followerLoad(arc, q, ds, follower);
     const Vector next = beam.solveStatic(dead, follower, kLoadSteps);
     const double change = beam.incrementNorm(next - u);
@@ -89,7 +93,7 @@ StillWaterDeflection corotationalDeflection(const PlateConfig& plate, double spa
     const double s = beam.nodePosition(node);
     out.arc.push_back(s);
     out.displacement.push_back(frame.vectorToGlobal(beam.displacementAt(u, s)));
-    out.pressure.push_back(pressureAt(water, frame.toGlobal(beam.positionAt(u, s))));
+    out.netLoad.push_back(netLoadAt(water, frame.toGlobal(beam.positionAt(u, s))));
   }
   return out;
 }

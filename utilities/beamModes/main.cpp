@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "beam/BeamConfig.hpp"
@@ -25,7 +26,8 @@ using mlpgr::Vec2;
 namespace {
 
 const char* const usage =
-    "Usage: beamModes [-case DIR] [-modes N] [-spacing DX] [-waterLevel Z [-waterSide SIDE]] [-help]\n"
+    "Usage: beamModes [-case DIR] [-modes N] [-spacing DX]\n"
+    "                 [-waterLevel Z [-waterSide SIDE] [-otherSideLevel Z2]] [-help]\n"
     "Prints, for each plate of DIR/constant/structureProperties, the bending stiffness EI, the mass\n"
     "per length m, the element count and the first N dry natural frequencies [Hz] of the beam model;\n"
     "for clamped-free plates also the analytic Euler-Bernoulli values (beta_n L = 1.8751, 4.6941, ...).\n"
@@ -38,6 +40,7 @@ const char* const usage =
     "                theory: linear, or corotational with the pressure at the deflected depth)\n"
     "  -waterSide S  the face the water is on: negative (default) or positive, relative to the plate's\n"
     "                normal e_n = direction turned +90 degrees\n"
+    "  -otherSideLevel Z2  water on the other face too, up to z = Z2 [m] (plates with faces both)\n"
     "  -help         print this help\n";
 
 /// The n-th root (n >= 1) of cos(x) cosh(x) = -1, i.e. of cos(x) + 1/cosh(x) = 0, by bisection near
@@ -116,28 +119,31 @@ void printPlate(const PlateConfig& plate, double spacing, int modeCount) {
   }
 }
 
-/// Still water on one face, or none (level not given).
+/// Still water on one face (and optionally on the other), or none (no -waterLevel).
 struct WaterRequest {
   bool given = false;
   double level = 0.0;
   bool onPositiveSide = false;
+  std::optional<double> otherSideLevel;
 };
 
-/// The plate's static deflection under the still water: about ten rows of s, displacement, pressure.
+/// The plate's static deflection under the still water: about ten rows of s, displacement, net load.
 void printStillWaterDeflection(const PlateConfig& plate, double spacing,
                                const mlpgr::beam::StillWater& water) {
   const auto d = mlpgr::beam::deflectionUnderStillWater(plate, spacing, water);
   std::cout << format("  still water to z = %g m on the ", water.level)
-            << (water.onPositiveSide ? "+e_n" : "-e_n") << " face"
-            << format(" (rho %g kg/m^3, |g| %g m/s^2), ", water.density, water.gravity.norm())
+            << (water.onPositiveSide ? "+e_n" : "-e_n") << " face";
+  if (water.otherSideLevel) std::cout << format(" and to z = %g m on the other", *water.otherSideLevel);
+  std::cout << format(" (rho %g kg/m^3, |g| %g m/s^2), ", water.density, water.gravity.norm())
             << mlpgr::beam::beamTheoryName(plate.theory) << " theory, " << d.passes
             << (d.passes == 1 ? " pass" : " passes") << ":\n"
-            << "    s [m]        dx [m]         dz [m]         p [Pa]\n";
+            << "    s [m]        dx [m]         dz [m]         net p along e_n [Pa]\n";
   const std::size_t last = d.arc.size() - 1;
   const std::size_t stride = std::max<std::size_t>(1, (last + 9) / 10);
   const auto printRow = [&](std::size_t i) {
     const Vec2 u = d.displacement[i] + Vec2(0.0, 0.0);  // + 0: no "-0" printed
-    std::cout << format("    %-12.6g %-14.6e ", d.arc[i], u.x()) << format("%-14.6e %.6g\n", u.y(), d.pressure[i]);
+    std::cout << format("    %-12.6g %-14.6e ", d.arc[i], u.x())
+              << format("%-14.6e %.6g\n", u.y(), d.netLoad[i]);
   };
   for (std::size_t i = 0; i < last; i += stride) printRow(i);
   printRow(last);
@@ -154,6 +160,7 @@ mlpgr::beam::StillWater stillWater(const fs::path& caseDir, const WaterRequest& 
   water.density = fluid.physical.rho;
   water.gravity = fluid.physical.g;
   water.onPositiveSide = request.onPositiveSide;
+  water.otherSideLevel = request.otherSideLevel;
   return water;
 }
 
@@ -186,7 +193,8 @@ int main(int argc, char** argv) {
       "modes", po::value<int>()->default_value(5), "number of modes")(
       "spacing", po::value<double>()->default_value(0.0), "particle spacing [m]")(
       "waterLevel", po::value<double>(), "still-water level z [m]")(
-      "waterSide", po::value<std::string>()->default_value("negative"), "negative or positive (e_n)");
+      "waterSide", po::value<std::string>()->default_value("negative"), "negative or positive (e_n)")(
+      "otherSideLevel", po::value<double>(), "still-water level on the other face z [m]");
   po::variables_map args;
   try {
     const int style = po::command_line_style::unix_style | po::command_line_style::allow_long_disguise;
@@ -214,6 +222,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   water.onPositiveSide = side == "positive";
+  if (args.count("otherSideLevel")) {
+    if (!water.given) {
+      std::cerr << "beamModes: -otherSideLevel needs -waterLevel\n" << usage;
+      return 1;
+    }
+    water.otherSideLevel = args["otherSideLevel"].as<double>();
+  }
   try {
     return run(args["case"].as<std::string>(), modes, args["spacing"].as<double>(), water);
   } catch (const std::exception& e) {

@@ -95,10 +95,20 @@ TEST(BeamModesProgram, PrintsTheDeflectionUnderStillWater) {
   ASSERT_TRUE(std::regex_search(flipped.output, match, tipRow))
       << flipped.output;
   EXPECT_NEAR(std::stod(match[1].str()), exact, 1e-6 * exact) << flipped.output;
+  // The same water on the other face: the net load and the deflection vanish.
+  const RunResult both =
+      runBeamModes("-case '" + dir.string() + "' -modes 1 -waterLevel 0.5 -otherSideLevel 0.5");
+  ASSERT_EQ(both.exitCode, 0) << both.output;
+  EXPECT_NE(both.output.find("and to z = 0.5 m on the other"), std::string::npos) << both.output;
+  ASSERT_TRUE(std::regex_search(both.output, match, tipRow)) << both.output;
+  EXPECT_EQ(std::stod(match[1].str()), 0.0) << both.output;
   const RunResult bad = runBeamModes("-case '" + dir.string() + "' -waterLevel 0.5 -waterSide left");
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.output.find("-waterSide must be negative or positive, got 'left'"), std::string::npos)
       << bad.output;
+  const RunResult alone = runBeamModes("-case '" + dir.string() + "' -otherSideLevel 0.5");
+  EXPECT_EQ(alone.exitCode, 1);
+  EXPECT_NE(alone.output.find("-otherSideLevel needs -waterLevel"), std::string::npos) << alone.output;
 }
 
 TEST(BeamModesProgram, HelpAndBadInput) {

@@ -1,8 +1,8 @@
 // The static deflection of a plate under still water (src/beam/StillWaterStatics): the linear beam
-// against the closed form of a cantilever wet to part of its height, and the co-rotational beam
-// against the extensible elastica under a follower hydrostatic pressure that depends on the depth the
-// plate has moved to, integrated here by shooting its ODE (Boost.Odeint RK4, Newton on the clamp's
-// force and moment).
+// against the closed form of a cantilever wet to part of its height on one face or on both, and the
+// co-rotational beam against the extensible elastica under a follower hydrostatic pressure that
+// depends on the depth the plate has moved to, integrated here by shooting its ODE (Boost.Odeint RK4,
+// Newton on the clamp's force and moment).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -152,9 +152,36 @@ TEST(StillWaterStatics, LinearCantileverWetToPartOfItsHeightMatchesTheClosedForm
     EXPECT_NEAR(alongNormal, positiveSide ? -exact : exact, 1e-10 * exact);
     EXPECT_DOUBLE_EQ(d.displacement.back().y(), 0.0);  // linear: along e_n only
     EXPECT_EQ(d.passes, 1);
-    EXPECT_NEAR(d.pressure.front(), q0, 1e-12 * q0);  // the clamp does not move
-    EXPECT_DOUBLE_EQ(d.pressure.back(), 0.0);          // the top is dry
+    EXPECT_NEAR(d.netLoad.front(), positiveSide ? -q0 : q0, 1e-12 * q0);  // the clamp does not move
+    EXPECT_DOUBLE_EQ(d.netLoad.back(), 0.0);                              // the top is dry
   }
+}
+
+TEST(StillWaterStatics, LinearCantileverBetweenTwoWaterLevelsTakesTheNetLoad) {
+  // Water to 0.6 m on the -e_n face and to 0.3 m on the +e_n face: the net load is the difference of
+  // the two partial-height loads, so the tip deflection is the difference of their closed forms
+  // (w(L) = q0 H^4 / (30 EI) + q0 H^3 / (24 EI) (L - H) each; both levels on nodes); 1e-10 relative.
+  const double ei = 1000.0;
+  const auto tip = [ei](double level) {
+    const double q0 = kRho * kG * level;
+    return q0 * std::pow(level, 4) / (30.0 * ei) + q0 * std::pow(level, 3) / (24.0 * ei) * (1.0 - level);
+  };
+  StillWater water = waterTo(0.6);
+  water.otherSideLevel = 0.3;
+  const StillWaterDeflection d =
+      deflectionUnderStillWater(verticalCantilever(20, BeamTheory::Linear), 0.0, water);
+  const double exact = tip(0.6) - tip(0.3);
+  EXPECT_NEAR(-d.displacement.back().x(), exact, 1e-10 * exact);
+  EXPECT_NEAR(d.netLoad.front(), kRho * kG * 0.3, 1e-9);  // 0.6 m against 0.3 m of water at the clamp
+  // The same water on both faces: no lateral load, so the co-rotational plate stays straight and only
+  // its weight shortens it, by m g L^2 / (2 EA) = 8.175e-7 m (m = 20 kg/m^2, EA = 1.2e8 N/m; linear
+  // bar elements with the lumped uniform load are nodally exact, the chord's nonlinearity ~1e-8 of it).
+  water.otherSideLevel = 0.6;
+  const StillWaterDeflection none =
+      deflectionUnderStillWater(verticalCantilever(20, BeamTheory::Corotational), 0.0, water);
+  const double shortening = 20.0 * kG / (2.0 * 1.2e8);
+  EXPECT_EQ(none.displacement.back().x(), 0.0);
+  EXPECT_NEAR(none.displacement.back().y(), -shortening, 1e-6 * shortening);
 }
 
 TEST(StillWaterStatics, CorotationalGateMatchesTheExtensibleElastica) {
