@@ -56,6 +56,17 @@ struct PlateConfig {
   double axialStiffness() const;
   /// m = rho_s t [kg/m^2] (mass per length per metre width).
   double massPerLength() const;
+  /// The plate's unit tangent (along s) and its normal e_n = the tangent turned +90 degrees, along
+  /// which the deflection w and the net pressure point.
+  Vec2 tangent() const { return direction.normalized(); }
+  Vec2 normal() const {
+    const Vec2 t = tangent();
+    return Vec2(-t.y(), t.x());
+  }
+  /// The plate's weight m g per length [N/m^2] in its frame: (along the tangent, along e_n).
+  Vec2 weightPerLength(const Vec2& gravity) const {
+    return massPerLength() * Vec2(gravity.dot(tangent()), gravity.dot(normal()));
+  }
   /// `elements`, or round(length / particleSpacing) (at least 2) when elements is 0.
   /// Throws InputError when elements is 0 and the spacing is not > 0.
   int elementCount(double particleSpacing) const;

@@ -20,7 +20,7 @@ constexpr double kPassTolerance = 1e-12;  // increment norm between passes (Newt
 struct PlateFrame {
   Vec2 base, tangent, lateral;
   explicit PlateFrame(const PlateConfig& plate)
-      : base(plate.base), tangent(plate.direction.normalized()), lateral(-tangent.y(), tangent.x()) {}
+      : base(plate.base), tangent(plate.tangent()), lateral(plate.normal()) {}
   Vec2 toGlobal(const Vec2& local) const { return base + local.x() * tangent + local.y() * lateral; }
   Vec2 vectorToGlobal(const Vec2& local) const { return local.x() * tangent + local.y() * lateral; }
 };
@@ -40,7 +40,7 @@ double netLoadAt(const StillWater& water, const Vec2& x) {
 StillWaterDeflection linearDeflection(const PlateConfig& plate, double spacing, const StillWater& water,
                                       const PlateFrame& frame) {
   const BeamModel beam = makeBeamModel(plate, spacing);
-  const double weight = beam.massPerLength() * water.gravity.dot(frame.lateral);
+  const double weight = plate.weightPerLength(water.gravity).y();
   const auto load = [&](double s) {
     return netLoadAt(water, frame.toGlobal(Vec2(s, 0.0))) + weight;
   };
@@ -60,8 +60,7 @@ StillWaterDeflection linearDeflection(const PlateConfig& plate, double spacing, 
 StillWaterDeflection corotationalDeflection(const PlateConfig& plate, double spacing, const StillWater& water,
                                             const PlateFrame& frame) {
   const CorotationalBeam beam = makeCorotationalBeam(plate, spacing);
-  const Vector dead = beam.uniformDeadLoad(
-      beam.massPerLength() * Vec2(water.gravity.dot(frame.tangent), water.gravity.dot(frame.lateral)));
+  const Vector dead = beam.uniformDeadLoad(plate.weightPerLength(water.gravity));
   std::vector<double> points, weights, arc, q, ds;
   line::gaussLegendre(kGaussPoints, points, weights);
   const double h = beam.elementLength();

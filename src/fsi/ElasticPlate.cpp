@@ -62,8 +62,8 @@ ElasticPlate::ElasticPlate(const beam::PlateConfig& config, const particles::Par
     : config_(config),
       model_(beam::makeBeamModel(config, spacing)),
       integrator_(model_, config.alpha),
-      tangent_(config.direction.normalized()),
-      lateral_(-tangent_.y(), tangent_.x()),
+      tangent_(config.tangent()),
+      lateral_(config.normal()),
       spacing_(spacing) {
   const int patch = structurePatch(config, set);
   for (std::size_t i = 0; i < set.size(); ++i) {
@@ -94,15 +94,14 @@ ElasticPlate::ElasticPlate(const beam::PlateConfig& config, const particles::Par
   if (config.theory == beam::BeamTheory::Corotational) {
     corotational_ = std::make_unique<beam::CorotationalBeam>(beam::makeCorotationalBeam(config, spacing));
     corotationalHht_ = std::make_unique<beam::CorotationalHht>(*corotational_, config.alpha);
-    deadLoad_ = corotational_->uniformDeadLoad(model_.massPerLength() *
-                                               Vec2(gravity.dot(tangent_), gravity.dot(lateral_)));
+    deadLoad_ = corotational_->uniformDeadLoad(config.weightPerLength(gravity));
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofCount());
     trialDisplacement_ = trialVelocity_ = zero;
     setFollowerLoad(set, referencePressure_);
     corotationalHht_->initialise(zero, zero, deadLoad_, follower_);
     return;
   }
-  const double weight = model_.massPerLength() * gravity.dot(lateral_);
+  const double weight = config.weightPerLength(gravity).y();
   weightLoad_ = model_.loadFromFunction([weight](double) { return weight; });
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dofCount());
   trialDisplacement_ = trialVelocity_ = zero;

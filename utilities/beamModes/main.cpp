@@ -177,9 +177,11 @@ int run(const fs::path& caseDir, int modeCount, double spacing, const WaterReque
   const auto config = mlpgr::beam::readStructureProperties(caseDir, diagnostics, settings, dictionaries);
   diagnostics.throwIfErrors();
   if (spacing <= 0.0) spacing = caseSpacing(caseDir);
+  const std::optional<mlpgr::beam::StillWater> still =
+      water.given ? std::optional(stillWater(caseDir, water)) : std::nullopt;
   for (const auto& plate : config.plates) {
     printPlate(plate, spacing, modeCount);
-    if (water.given) printStillWaterDeflection(plate, spacing, stillWater(caseDir, water));
+    if (still) printStillWaterDeflection(plate, spacing, *still);
   }
   return 0;
 }
